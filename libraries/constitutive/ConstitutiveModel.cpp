@@ -1,5 +1,6 @@
 #include "constitutive/ConstitutiveModel.hpp"
 
+#include "constitutive/LinearElastic.hpp"
 #include "core/Registry.hpp"
 
 namespace periSlide {
@@ -29,6 +30,13 @@ void ConstitutiveModel::integrate(Batch& batch) const
         integrate(gamma, sigma, batch.q[c]);
         for (int k = 0; k < 6; ++k) batch.stress[k][c] = 0.5 * (sigma(row[k], col[k]) + sigma(col[k], row[k]));
     }
+}
+
+std::unique_ptr<ConstitutiveModel> ConstitutiveModel::elasticPart() const
+{
+    // E and nu from K and G (isotropic elasticity).
+    const double K = bulkModulus(), G = shearModulus();
+    return std::make_unique<LinearElastic>(density(), 9.0 * K * G / (3.0 * K + G), (3.0 * K - 2.0 * G) / (2.0 * (3.0 * K + G)));
 }
 
 void ConstitutiveModelRegistry::add(const std::string& name, Factory factory) { Models::add(name, "", std::move(factory)); }

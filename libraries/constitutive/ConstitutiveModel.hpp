@@ -77,6 +77,12 @@ public:
 
     /// One line describing the model and its parameters, for the log.
     virtual std::string describe() const = 0;
+
+    /// The model's elastic part alone: the same density and elastic moduli, no yielding. A geostatic
+    /// stage with `elasticOnly true` integrates with it (the elastic gravity turn-on of geotechnical
+    /// codes), so that a slope near failure carries its weight before the full model applies. It
+    /// leaves the bonds' internal variables alone.
+    virtual std::unique_ptr<ConstitutiveModel> elasticPart() const;
 };
 
 /// Models by name. Each model's .cpp registers itself with a static ConstitutiveModelRegistration.

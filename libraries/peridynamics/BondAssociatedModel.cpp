@@ -41,7 +41,7 @@ inline Eigen::Matrix<double, Dim, Dim> firstPiolaKirchhoff(const Eigen::Matrix3d
 template <int Dim>
 BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const PeridynamicProperties& properties,
                                               const ConstitutiveModel& material)
-    : material_(material), properties_(properties)
+    : material_(material), stressUpdate_(&material), properties_(properties)
 {
     auto reference = ReferenceBonds<Dim>::build(cloud, properties, "BondAssociatedModel");
     X_ = std::move(reference.X);
@@ -101,6 +101,8 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
     alpha_.resize(nb);
     t_.assign(nb, Vec::Zero());
     intactRef_.assign(nb, 1);
+    privateBlock_.assign(n, 0);
+    invertedFlag_.assign(n, 0);
     std::int64_t singular = -1;
     // Shape tensors once per distinct neighbourhood; sharers copy them bond by bond.
 #pragma omp parallel for schedule(dynamic, 16)
@@ -158,8 +160,10 @@ template <int Dim> void BondAssociatedModel<Dim>::updateReference(std::size_t A,
 {
     computeShapeTensors(A, intact);
     if (!precomputed_) return;
-    // A particle whose bonds changed no longer shares its neighbours' block: give it its own.
-    if (blockOwner_[A] != A) {
+    // A particle whose bonds changed gets a block of its own, once: the one it had may be shared
+    // by other particles (as their owner or as a sharer), which must keep theirs.
+    if (!privateBlock_[A]) {
+        privateBlock_[A] = 1;
         blockOwner_[A] = A;
         pairOffset_[A] = static_cast<std::int64_t>(pairBlocks_.size());
         const int m = families_.familySize(A);
@@ -168,6 +172,16 @@ template <int Dim> void BondAssociatedModel<Dim>::updateReference(std::size_t A,
     }
     buildPairBlock(A, pairBlocks_.data() + pairOffset_[A]);
     transposeBlock(families_.familySize(A), pairBlocks_.data() + pairOffset_[A], pairBlocksT_.data() + pairOffset_[A]);
+}
+
+template <int Dim> bool BondAssociatedModel<Dim>::rebuildReference(std::size_t A, const std::vector<std::uint8_t>& intact)
+{
+    try {
+        updateReference(A, intact);
+        return true;
+    } catch (const Error&) {
+        return false; // K_xi (or S) singular with intact bonds: particle failure, section 2.3
+    }
 }
 
 template <int Dim>
@@ -332,7 +346,7 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
             }
             Eigen::Matrix3d sigma = state.stressTensor(b);
             if (update) {
-                hughesWingetUpdate<Dim>(state.deformationGradient(b), Fnew, material_, sigma, state.internal.data() + b * nq);
+                hughesWingetUpdate<Dim>(state.deformationGradient(b), Fnew, *stressUpdate_, sigma, state.internal.data() + b * nq);
                 state.setStress(b, sigma);
                 sigma = state.stressTensor(b);
             }
@@ -433,7 +447,7 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
         batch.stress[4][c] = -sn * sxz + cs * syz;
         bad |= (fxx * fyy - fxy * fyx > 0) ? 0 : 1;
     }
-    material_.integrate(batch);                                       // eq. 43-44
+    stressUpdate_->integrate(batch);                                      // eq. 43-44
     for (int c = 0; c < count; ++c) {
         const std::int64_t b = b0 + c;
         for (int k = 0; k < 4; ++k) state.F[fromSoA[k] * st + b] = Fn[k][c];
@@ -488,22 +502,40 @@ void BondAssociatedModel<Dim>::runKernel(const std::vector<Vec>& x, BondState<Di
     const std::size_t need = scratchSize();
     if (static_cast<int>(scratch_.size()) < threads || scratch_[0].size() < need) scratch_.assign(threads, std::vector<double>(need));
     const std::int64_t n = static_cast<std::int64_t>(nParticles());
-    bool inverted = false;
-#pragma omp parallel reduction(|| : inverted) if (n >= parallelThreshold)
+    bool anyInverted = false;
+#pragma omp parallel reduction(|| : anyInverted) if (n >= parallelThreshold)
     {
         double* scratch = scratch_[omp_get_thread_num()].data();
 #pragma omp for schedule(dynamic, 32)
-        for (std::int64_t A = 0; A < n; ++A) bondForceStates(A, x, state, update, scratch, inverted);
+        for (std::int64_t A = 0; A < n; ++A) {
+            bool inverted = false;
+            bondForceStates(A, x, state, update, scratch, inverted);
+            invertedFlag_[A] = inverted;
+            anyInverted = anyInverted || inverted;
+        }
     }
-    if (inverted)
-        throw Error("a bond's deformation gradient has det F <= 0 (the material has inverted); particle failure "
-                    "(section 2.3) is not implemented yet: reduce deltaT or the loading");
+    invertedParticles_.clear();
+    if (anyInverted)
+        for (std::int64_t A = 0; A < n; ++A)
+            if (invertedFlag_[A]) invertedParticles_.push_back(static_cast<std::size_t>(A));
+}
+
+template <int Dim> void BondAssociatedModel<Dim>::throwIfInverted() const
+{
+    if (invertedParticles_.empty()) return;
+    const std::size_t A = invertedParticles_.front();
+    std::ostringstream os;
+    os << invertedParticles_.size() << " particle(s), the first at (" << X_[A].transpose()
+       << "), have a bond with det F_xi <= 0 (the material has inverted): reduce deltaT or the loading, or turn "
+          "particleFailure on in constant/peridynamicProperties";
+    throw Error(os.str());
 }
 
 template <int Dim>
 void BondAssociatedModel<Dim>::computeForces(const std::vector<Vec>& x, BondState<Dim>& state, std::vector<Vec>& f)
 {
     runKernel(x, state, true);
+    throwIfInverted();
     if (f.size() != x.size()) f.resize(x.size());
     gatherForces(f);
 }
@@ -512,6 +544,7 @@ template <int Dim>
 void BondAssociatedModel<Dim>::forcesFromStress(const std::vector<Vec>& x, BondState<Dim>& state, std::vector<Vec>& f)
 {
     runKernel(x, state, false);
+    throwIfInverted();
     if (f.size() != x.size()) f.resize(x.size());
     gatherForces(f);
 }

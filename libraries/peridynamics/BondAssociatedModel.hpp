@@ -21,9 +21,10 @@
 //    is kept only for comparison.
 // No thread adds into another particle's data, so the result does not depend on the thread count.
 //
-// Bond failure hook: `intact` is one flag per bond. A broken bond gets zero volume in K_xi, N_xi
-// and the normalisation of its particle alike (updateReference(A) recomputes them), and carries no
-// force state. Nothing breaks bonds yet (a later issue adds the criteria of section 2.3).
+// Failure (section 2.3, driven by MaterialFailure): `intact` is one flag per bond. A broken bond
+// gets zero volume in K_xi, N_xi and the normalisation of its particle alike (updateReference(A)
+// recomputes them), and carries no force state; a particle whose intact bonds no longer span the
+// plane (K_xi singular) or that inverts (det F_xi <= 0) loses all its bonds.
 
 #include "constitutive/ConstitutiveModel.hpp"
 #include "particles/ParticleCloud.hpp"
@@ -59,6 +60,7 @@ public:
     /// Distinct neighbourhood configurations (pair blocks) after sharing identical ones.
     std::size_t nUniqueBlocks() const override { return nUniqueBlocks_; }
     std::string storageSummary() const override;
+    void useStressUpdate(const ConstitutiveModel* model) override { stressUpdate_ = model ? model : &material_; }
 
     /// A fresh bond state: zero stress, initial internal variables, F = I, all bonds intact.
     BondState<Dim> initialState() const override;
@@ -84,9 +86,15 @@ public:
     /// The share alpha_xi = V_xi / sum V of a bond in its particle's stored energy.
     double energyShare(std::size_t bond) const override { return alpha_[bond]; }
 
-    /// Recompute K_xi^-1, the pair block and m of particle A from the intact flags (the hook for
-    /// bond failure).
+    /// Recompute K_xi^-1, the pair block and m of particle A from the intact flags (bond failure);
+    /// throws when the K_xi of an intact bond is singular.
     void updateReference(std::size_t A, const std::vector<std::uint8_t>& intact);
+
+    bool supportsFailure() const override { return true; }
+    void throwIfInverted() const override;
+    const std::vector<std::size_t>& invertedParticles() const override { return invertedParticles_; }
+    bool rebuildReference(std::size_t A, const std::vector<std::uint8_t>& intact) override;
+    void recomputeForceStates(const std::vector<Vec>& x, BondState<Dim>& state) override { runKernel(x, state, false); }
 
     /// Eq. 12, the biased weight of bond (length L, direction u) for the neighbour (L2, u2).
     double biasedWeight(double L, const Vec& u, double L2, const Vec& u2) const;
@@ -102,10 +110,13 @@ private:
     void gatherForces(std::vector<Vec>& f) const;
     void planeStrainLanes(std::int64_t b0, int count, const double (*acc)[lanes], BondState<Dim>& state, double* ap,
                           int nPad, bool& inverted) const;
+    // Computes F_xi (and with `update` the stresses) and the force states; collects the particles
+    // with an inverted bond into invertedParticles_.
     void runKernel(const std::vector<Vec>& x, BondState<Dim>& state, bool update);
     std::size_t scratchSize() const;
 
     const ConstitutiveModel& material_;
+    const ConstitutiveModel* stressUpdate_; // material_, or its elastic part in an elasticOnly stage
     PeridynamicProperties properties_;
     std::vector<Vec> X_;
     std::vector<double> volume_;
@@ -122,6 +133,9 @@ private:
     std::vector<double> pairBlocks_;
     std::vector<double> pairBlocksT_;       // the same blocks transposed (k <-> k2), for the forces
     std::size_t nPairs_ = 0;
+    std::vector<std::uint8_t> privateBlock_; // per particle: its block is its own (rebuilt after failure)
+    std::vector<std::uint8_t> invertedFlag_;   // per particle, written by the thread that updates it
+    std::vector<std::size_t> invertedParticles_;
     bool precomputed_ = true;
     int maxFamily_ = 0;
     mutable std::vector<Vec> t_;          // force state per bond (time-loop work array)

@@ -18,7 +18,7 @@ namespace periSlide {
 template <int Dim>
 ClassicCorrespondenceModel<Dim>::ClassicCorrespondenceModel(const ParticleCloud& cloud, const PeridynamicProperties& properties,
                                                             const ConstitutiveModel& material)
-    : material_(material), properties_(properties)
+    : material_(material), stressUpdate_(&material), properties_(properties)
 {
     auto reference = ReferenceBonds<Dim>::build(cloud, properties, "ClassicCorrespondenceModel");
     X_ = std::move(reference.X);
@@ -102,7 +102,7 @@ void ClassicCorrespondenceModel<Dim>::runKernel(const std::vector<Vec>& x, BondS
             Eigen::Matrix3d sigma = state.stressTensor(o);
             double* q = state.internal.data() + o * nq;
             if (update) {
-                hughesWingetUpdate<Dim>(state.deformationGradient(o), F, material_, sigma, q); // eq. 37-46
+                hughesWingetUpdate<Dim>(state.deformationGradient(o), F, *stressUpdate_, sigma, q); // eq. 37-46
                 state.setStress(o, sigma);
                 sigma = state.stressTensor(o);
             }

@@ -51,6 +51,7 @@ public:
     std::vector<double> damage(const BondState<Dim>& state) const override;
     double energyShare(std::size_t bond) const override { return share_[bond]; }
     std::string storageSummary() const override;
+    void useStressUpdate(const ConstitutiveModel* model) override { stressUpdate_ = model ? model : &material_; }
 
     /// F_A of every particle at x (eq. 5-6).
     void deformationGradients(const std::vector<Vec>& x, std::vector<Mat>& F) const { gradient_->compute(x, F); }
@@ -65,6 +66,7 @@ private:
                                std::vector<Vec>& Y) const;
 
     const ConstitutiveModel& material_;
+    const ConstitutiveModel* stressUpdate_; // material_, or its elastic part in an elasticOnly stage
     PeridynamicProperties properties_;
     std::vector<Vec> X_;
     std::vector<double> volume_;

@@ -118,8 +118,12 @@ template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec
         s.x[i] += dt * s.v[i];
         if (ground) ground->enforce(s.x[i], s.v[i]);
     }
+    // Bonds stretched beyond their limit break (section 2.3) before the kinematics of the step.
+    if (failure) failure->breakBonds(s.x, s.bonds, model_);
     // Every bond at the new positions (stress update, eq. 37-46, and force states).
     model_.updateBonds(s.x, s.bonds);
+    if (failure) failure->failInvertedParticles(s.x, s.bonds, model_);
+    else model_.throwIfInverted();
     // Forces gathered per particle, second half kick (damping implicit in v_n+1), constraints.
     const double denominator = 1.0 + 0.5 * c * dt;
 #pragma omp parallel for schedule(dynamic, 256) if (n >= parallelThreshold)
@@ -163,6 +167,23 @@ template <int Dim> double ExplicitSolver<Dim>::elasticEnergy() const
     return e;
 }
 
+template <int Dim> void ExplicitSolver<Dim>::useStageMaterial(const StageSettings& stage)
+{
+    if (stage.elasticOnly && !elasticPart_) elasticPart_ = material_->elasticPart();
+    model_.useStressUpdate(stage.elasticOnly ? elasticPart_.get() : nullptr);
+}
+
+template <int Dim> std::string ExplicitSolver<Dim>::failureSummary() const
+{
+    if (!failure) return "";
+    std::int64_t broken = 0;
+    for (const auto flag : state_.bonds.intact) broken += !flag;
+    const auto failed = failedParticles(model_.families(), state_.bonds);
+    std::int64_t nFailed = 0;
+    for (const double f : failed) nFailed += f > 0;
+    return "  broken bonds " + std::to_string(broken / 2) + "  failed particles " + std::to_string(nFailed);
+}
+
 template <int Dim> void ExplicitSolver<Dim>::advanceStage(const SolverSettings& settings, std::ostream& log)
 {
     auto& s = state_;
@@ -201,7 +222,9 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
         const StageSettings& st = settings.stages[s.stage];
         if (announced != s.stage) {
             log << "    stage " << st.name << (st.geostatic ? " (geostatic)" : " (dynamic)") << ": damping " << dampingOf(st)
-                << " 1/s" << (st.groundMotion ? ", ground motion on" : "") << "\n";
+                << " 1/s" << (st.groundMotion ? ", ground motion on" : "")
+                << (st.elasticOnly ? ", elastic part of " + material_->type() + " only" : std::string()) << "\n";
+            useStageMaterial(st);
             announced = s.stage;
         }
         const std::int64_t stageEnd =
@@ -228,7 +251,7 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
             const double perStep = elapsed / static_cast<double>(s.step - firstStep);
             log << "t = " << std::setprecision(6) << s.step * dt << "  step " << s.step << "  stage " << st.name
                 << "  kinetic energy " << kineticEnergy() << " J  max |U| " << maxSpeed() << " m/s  ETA "
-                << std::setprecision(3) << perStep * static_cast<double>(nTotal - s.step) << " s\n"
+                << std::setprecision(3) << perStep * static_cast<double>(nTotal - s.step) << " s" << failureSummary() << "\n"
                 << std::setprecision(6);
         }
         // A converged stage ends before the write, so that a restart written here resumes in the
@@ -258,6 +281,10 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
     writeField(dir / "sigma", model_.averageStress(state_.bonds), opts);
     writeField(dir / "damage", model_.damage(state_.bonds), opts);
     std::string extra;
+    if (failure) {
+        writeField(dir / "failed", failedParticles(model_.families(), state_.bonds), opts);
+        extra += " failed";
+    }
     for (const auto& variable : material_->outputVariableNames()) {
         writeField(dir / variable,
                    averageInternalVariable(variable, *material_, model_.families(), state_.bonds.nInternal,
@@ -333,6 +360,15 @@ template <int Dim> void ExplicitSolver<Dim>::readRestart(const std::filesystem::
     s.stage = counters[1];
     s.stageStartStep = counters[2];
     s.peakKineticEnergy = scalars[0];
+    // The reference data of particles that lost bonds, rebuilt from the intact flags (each depends
+    // on its own flags only: the same bits as in the run that wrote the state).
+    const auto& fam = model_.families();
+    for (std::size_t A = 0; A < fam.nParticles(); ++A) {
+        bool lost = false;
+        for (std::int64_t b = fam.offsets[A]; b < fam.offsets[A + 1] && !lost; ++b) lost = !s.bonds.intact[b];
+        if (lost && !model_.rebuildReference(A, s.bonds.intact))
+            throw IOError(dir.string(), "restart state: particle " + std::to_string(A) + " has intact bonds with a singular K_xi");
+    }
     // F of the last step, recomputed from x by the same kernel that produced it: the same bits.
     std::vector<Vec> f;
     model_.forcesFromStress(s.x, s.bonds, f);

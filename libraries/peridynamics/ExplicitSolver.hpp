@@ -8,6 +8,7 @@
 #include "peridynamics/BondAssociatedModel.hpp"
 #include "peridynamics/PeridynamicModel.hpp"
 #include "peridynamics/BoundaryConditions.hpp"
+#include "peridynamics/MaterialFailure.hpp"
 #include "peridynamics/ParticlePropertyFields.hpp"
 #include "peridynamics/RigidGround.hpp"
 #include "peridynamics/SolverSettings.hpp"
@@ -43,6 +44,7 @@ public:
     BoundaryConditions<Dim> boundaryConditions;
     std::optional<RigidGround<Dim>> ground;
     std::optional<TimeSeriesTable> groundMotion;
+    std::optional<MaterialFailure<Dim>> failure; // none: an inverted bond is an error
     Vec gravity;
 
     /// Time step estimates: the CFL rule dx / c_p of the method paper, and the bound 2 / omega_max
@@ -79,7 +81,10 @@ public:
 
 private:
     void advanceStage(const SolverSettings& settings, std::ostream& log);
+    void useStageMaterial(const StageSettings& stage);
+    std::string failureSummary() const;
     std::unique_ptr<ConstitutiveModel> material_; // before model_, which refers to it
+    std::unique_ptr<ConstitutiveModel> elasticPart_; // material_'s elastic part, for elasticOnly stages
     std::unique_ptr<PeridynamicModel<Dim>> modelStorage_; // formulation of PeridynamicProperties
     PeridynamicModel<Dim>& model_;
     SolverState<Dim> state_;

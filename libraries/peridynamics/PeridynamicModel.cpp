@@ -3,6 +3,8 @@
 #include "peridynamics/BondAssociatedModel.hpp"
 #include "peridynamics/ClassicCorrespondenceModel.hpp"
 
+#include "core/Error.hpp"
+
 namespace periSlide {
 
 template <int Dim>
@@ -12,6 +14,22 @@ std::unique_ptr<PeridynamicModel<Dim>> makePeridynamicModel(const ParticleCloud&
     if (properties.formulation == PeridynamicProperties::Formulation::correspondence)
         return std::make_unique<ClassicCorrespondenceModel<Dim>>(cloud, properties, material);
     return std::make_unique<BondAssociatedModel<Dim>>(cloud, properties, material);
+}
+
+template <int Dim> const std::vector<std::size_t>& PeridynamicModel<Dim>::invertedParticles() const
+{
+    static const std::vector<std::size_t> none;
+    return none;
+}
+
+template <int Dim> bool PeridynamicModel<Dim>::rebuildReference(std::size_t, const std::vector<std::uint8_t>&)
+{
+    throw Error("this peridynamic formulation does not support bond or particle failure (use formulation bondAssociated)");
+}
+
+template <int Dim> void PeridynamicModel<Dim>::recomputeForceStates(const std::vector<Vec>&, BondState<Dim>&)
+{
+    throw Error("this peridynamic formulation does not support bond or particle failure (use formulation bondAssociated)");
 }
 
 template class PeridynamicModel<2>;

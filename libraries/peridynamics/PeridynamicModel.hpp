@@ -57,6 +57,24 @@ public:
     /// The share of a bond's stress in its particle's stored energy (sums to 1 over a family).
     virtual double energyShare(std::size_t bond) const = 0;
 
+    /// Integrate the bonds' stresses with `model` instead of the material (nullptr: the material
+    /// again), e.g. its elastic part in an elasticOnly geostatic stage. The bonds keep the
+    /// material's internal variables, which `model` must leave alone.
+    virtual void useStressUpdate(const ConstitutiveModel* model) = 0;
+
+    /// Failure (section 2.3), where the model supports it (the bond-associated one): after
+    /// updateBonds, the particles with a bond of det F_xi <= 0 (the kernel does not throw there
+    /// then; computeForces and forcesFromStress still do), and rebuildReference(A, intact), which
+    /// recomputes A's K_xi and pair data from the intact flags and returns false when the K_xi of
+    /// an intact bond is singular (too few intact bonds left: particle failure). recomputeForceStates
+    /// is updateBonds without the stress update (after bonds broke within the step).
+    virtual bool supportsFailure() const { return false; }
+    /// An Error naming the inverted particles of the last updateBonds, if there are any.
+    virtual void throwIfInverted() const {}
+    virtual const std::vector<std::size_t>& invertedParticles() const;
+    virtual bool rebuildReference(std::size_t A, const std::vector<std::uint8_t>& intact);
+    virtual void recomputeForceStates(const std::vector<Vec>& x, BondState<Dim>& state);
+
     /// One line on the model's reference data (storage, stabilisation) for the solver's log.
     virtual std::string storageSummary() const = 0;
     /// Bond-associated only (0 / false for the classic model): the precomputed pair blocks.

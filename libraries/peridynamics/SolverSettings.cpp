@@ -33,6 +33,7 @@ SolverSettings SolverSettings::read(const Dictionary& d)
         if (st.geostatic) {
             st.dampingCoefficient = sd.getOrDefault<double>("dampingCoefficient", -1.0);
             st.kineticEnergyTolerance = sd.getOrDefault<double>("kineticEnergyTolerance", 1e-5);
+            st.elasticOnly = sd.getOrDefault<bool>("elasticOnly", false);
         } else {
             st.dampingCoefficient = sd.getOrDefault<double>("dampingCoefficient", 0.0);
             st.groundMotion = sd.getOrDefault<bool>("groundMotion", false);

@@ -11,7 +11,7 @@
 //     stages
 //     {
 //         geostatic { type geostatic; duration 10; kineticEnergyTolerance 1e-5;
-//                     dampingCoefficient 20; resetDisplacement true; }
+//                     dampingCoefficient 20; resetDisplacement true; elasticOnly true; }
 //         shaking   { type dynamic; groundMotion true; }   // to endTime when no duration
 //     }
 //     boundaryConditions { ... }    // see BoundaryConditions.hpp
@@ -20,7 +20,11 @@
 // Stages run in order; time runs on across them (t = step x deltaT). A geostatic stage applies
 // gravity with viscous damping (force -c rho v; c defaults to 2 omega_1 of the lowest vertical mode,
 // pi c_p / (2 H)) and ends when the kinetic energy has fallen below kineticEnergyTolerance times its
-// peak in the stage, or after its duration. A dynamic stage applies gravity and, with
+// peak in the stage, or after its duration. With elasticOnly true it integrates the stresses with
+// the material's elastic part alone (the elastic gravity turn-on of geotechnical codes: a slope near
+// failure takes its weight elastically, keeps those stresses, and the full model, e.g.
+// Drucker-Prager, applies from the next stage on; the first step of that stage returns any stress
+// beyond the yield surface to it). A dynamic stage applies gravity and, with
 // groundMotion true, the base acceleration a(t) of constant/groundMotion as the body force
 // -rho a(t) along its direction: shaking in the frame of the moving base, with t counted from the
 // start of the stage and a = 0 after the record ends.
@@ -41,6 +45,7 @@ struct StageSettings {
     double kineticEnergyTolerance = 1e-5;
     bool resetDisplacement = false;       // at the end of the stage: D := 0, v := 0, stresses kept
     bool groundMotion = false;
+    bool elasticOnly = false;             // geostatic: integrate with the material's elastic part only
 };
 
 struct SolverSettings {

@@ -2,7 +2,7 @@
 // a zero-energy stabilisation: `formulation` in constant/peridynamicProperties; Hughes-Winget stress
 // update, velocity Verlet). Reads constant/particles, constant/materialProperties,
 // constant/peridynamicProperties, constant/g, constant/groundMotion (when a stage shakes) and
-// system/controlDict; writes D, U, sigma, damage and restart/ into every write time.
+// system/controlDict; writes D, U, sigma, damage, failed, the material's output variables and restart/ into every write time.
 
 #include "constitutive/ConstitutiveModel.hpp"
 #include "core/Application.hpp"
@@ -28,7 +28,6 @@ template <int Dim> int solve(const Case& c, const ParticleCloud& cloud)
     materialDict.checkAllKeysUsed("pdFoam");
     const Dictionary pdDict = readDictionaryFile(c.constant() / "peridynamicProperties");
     const auto properties = PeridynamicProperties::read(pdDict, cloud.dx);
-    pdDict.checkAllKeysUsed("pdFoam");
     const Dictionary gDict = readDictionaryFile(c.constant() / "g");
     const Vec g = gDict.get<Vec>("value");
     gDict.markUsed("dimensions");
@@ -40,10 +39,13 @@ template <int Dim> int solve(const Case& c, const ParticleCloud& cloud)
     std::cout << "Building families and the reference configuration ..." << std::endl;
     ExplicitSolver<Dim> solver(cloud, properties, std::move(material), g);
     auto& model = solver.model();
+    solver.failure = MaterialFailure<Dim>::read(pdDict, properties, model);
+    pdDict.checkAllKeysUsed("pdFoam");
     std::cout << "    " << model.nParticles() << " particles, " << model.nBonds() << " bonds, " << model.storageSummary() << ", "
               << omp_get_max_threads() << " OpenMP threads\n";
     if (control.found("boundaryConditions"))
         solver.boundaryConditions = BoundaryConditions<Dim>(control.subDict("boundaryConditions"), cloud);
+    if (solver.failure) std::cout << "    " << solver.failure->describe() << "\n";
     for (const auto& d : solver.boundaryConditions.descriptions()) std::cout << "    boundary " << d << "\n";
     if (control.found("rigidGround")) {
         solver.ground = RigidGround<Dim>(control.subDict("rigidGround"));
