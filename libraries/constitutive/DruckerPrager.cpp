@@ -286,6 +286,159 @@ void DruckerPrager::integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Mat
     q[dilationAngle] = psi;
 }
 
+void DruckerPrager::integrate(Batch& b) const
+{
+    constexpr int L = lanes;
+    const int count = b.count;
+    // Gather the strength state; padding lanes (past count) take the dictionary's values, so that the
+    // vector loop below computes something finite there without reading their q pointers.
+    double c0[L], phi0[L], psi0[L], epsBar[L];
+    for (int l = 0; l < L; ++l) {
+        if (l < count) {
+            const double* q = b.q[l];
+            c0[l] = q[initialCohesion];
+            phi0[l] = q[initialFrictionAngle];
+            psi0[l] = q[initialDilationAngle];
+            epsBar[l] = q[equivalentPlasticStrain];
+        } else {
+            c0[l] = par_.cohesion;
+            phi0[l] = par_.frictionAngle;
+            psi0[l] = par_.dilationAngle;
+            epsBar[l] = 0.0;
+        }
+    }
+
+    // strengthAt for every lane (the same expressions as evolve(): a bit-identical strength), and the
+    // coefficients A, B of phi where phi is one of the two cached angles (what coefficients() does).
+    const double Hc = par_.Hc, Hphi = par_.Hphi, Hpsi = par_.Hpsi;
+    const double rc = par_.residualCohesion, rphi = par_.residualFrictionAngle, rpsi = par_.residualDilationAngle;
+    const double phiDict = par_.frictionAngle, psiDict = par_.dilationAngle;
+    const Coefficients atPhi0 = phi0Coefficients_, atPsi0 = psi0Coefficients_;
+    double cN[L], phiN[L], psiN[L], A[L], B[L];
+    int needsTrig = 0;
+#pragma omp simd reduction(| : needsTrig)
+    for (int l = 0; l < L; ++l) {
+        const double e = epsBar[l];
+        cN[l] = evolve(c0[l], Hc, rc, e).value;
+        const double phi = evolve(phi0[l], Hphi, rphi, e).value;
+        const double psi = evolve(psi0[l], Hpsi, rpsi, e).value;
+        phiN[l] = phi;
+        psiN[l] = phi < psi ? phi : psi; // std::min(psi, phi)
+        const bool isPhi0 = phi == phiDict, isPsi0 = !isPhi0 && phi == psiDict;
+        A[l] = isPhi0 ? atPhi0.A : (isPsi0 ? atPsi0.A : 0.0);
+        B[l] = isPhi0 ? atPhi0.B : (isPsi0 ? atPsi0.B : 0.0);
+        needsTrig |= (isPhi0 || isPsi0) ? 0 : 1;
+    }
+    if (needsTrig)
+        for (int l = 0; l < count; ++l)
+            if (phiN[l] != phiDict && phiN[l] != psiDict) {
+                const Coefficients k = coefficients(phiN[l]);
+                A[l] = k.A;
+                B[l] = k.B;
+            }
+
+    // Elastic predictor (eq. 32) and yield / cut-off check (eq. 33) for all lanes. The trial stress
+    // repeats the scalar integrate()'s operations in its order (Eigen's trace of a 3x3 sums
+    // d0 + (d1 + d2)): the elastic lanes are bit-identical. p and ||s|| are summed in another order
+    // than Eigen's, so every decision keeps a margin of 1e-12 times the magnitudes involved (their
+    // round-off is about 1e-15 of them): a lane that close to the cone, its apex or the cut-off is
+    // left to the scalar code, which decides it exactly as integrate() does.
+    // Without hardening (Hc = Hphi = Hpsi = 0, the method paper's soil) the return to the cone is
+    // done here too, in closed form (eq. 34-35: the scalar code's first Newton step, exact for a
+    // linear residual); it equals the scalar return to round-off (that one stops at |f| <= 8 eps of
+    // the stresses involved), not to the bit. So is the return to the apex (its stress A c / B I is
+    // bit-identical; epsBar gets ||s_tr|| / 2 mu with ||s_tr|| summed in another order). Returns to the
+    // cut-off, and every return with hardening, are the scalar code's.
+    const double twoMu = 2.0 * mu_, lambda = lambda_, K = K_, cutoff = par_.tensionCutoff;
+    const bool closedFormCone = Hc == 0.0 && Hphi == 0.0 && Hpsi == 0.0;
+    constexpr double margin = 1e-12;
+    enum Kind : int { scalar = 0, elasticLane = 1, coneLane = 2, apexLane = 3 };
+    double t[6][L], dgammaPlastic[L];
+    int kind[L];
+    int anyScalar = 0;
+#pragma omp simd reduction(| : anyScalar)
+    for (int l = 0; l < L; ++l) {
+        const double exx = b.strainIncrement[0][l], eyy = b.strainIncrement[3][l], ezz = b.strainIncrement[5][l];
+        const double trace = exx + (eyy + ezz);
+        double tr[6];
+        for (int k = 0; k < 6; ++k) tr[k] = b.stress[k][l] + twoMu * b.strainIncrement[k][l];
+        tr[0] += lambda * trace;
+        tr[3] += lambda * trace;
+        tr[5] += lambda * trace;
+        const double p = (tr[0] + tr[3] + tr[5]) / 3.0;
+        const double sxx = tr[0] - p, syy = tr[3] - p, szz = tr[5] - p;
+        const double sNorm =
+            std::sqrt(sxx * sxx + syy * syy + szz * szz + 2.0 * (tr[1] * tr[1] + tr[2] * tr[2] + tr[4] * tr[4]));
+        const double diagonal = std::abs(tr[0]) + std::abs(tr[3]) + std::abs(tr[5]);
+        const double Ac = A[l] * cN[l], Bp = B[l] * p;
+        const double fTrial = sNorm - (Ac - Bp);
+        const double scale = sNorm + std::abs(Ac) + std::abs(Bp) + diagonal;
+        const bool elasticOk = fTrial + margin * scale <= 0.0 && p + margin * diagonal <= cutoff;
+
+        // The closed-form cone return (psi's B from the cached coefficients, as coefficients() gives it).
+        const double psi = psiN[l];
+        const bool psiCached = psi == phiDict || psi == psiDict;
+        const double Bpsi = psi == phiDict ? atPhi0.B : atPsi0.B;
+        const double dgammaApex = sNorm / twoMu;
+        const double rApex = sNorm - twoMu * dgammaApex - (Ac - B[l] * (p - K * Bpsi * dgammaApex));
+        const double dgamma = fTrial / (twoMu + B[l] * K * Bpsi);
+        const double pReturned = p - dgamma * K * Bpsi;
+        const bool coneOk = closedFormCone && psiCached && sNorm > 0.0 && fTrial - margin * scale > 0.0 &&
+                            rApex + margin * (scale + std::abs(B[l] * K * Bpsi * dgammaApex)) < 0.0 &&
+                            pReturned + margin * (diagonal + std::abs(pReturned)) <= cutoff;
+        // Beyond the apex (the scalar code's test r(dgamma_apex) > 0; B > 0 there): p = A c / B, s = 0.
+        const double pApex = B[l] > 0.0 ? Ac / B[l] : 0.0;
+        const bool apexOk = closedFormCone && psiCached && B[l] > 0.0 && fTrial - margin * scale > 0.0 &&
+                            rApex - margin * (scale + std::abs(B[l] * K * Bpsi * dgammaApex)) > 0.0 &&
+                            pApex + margin * std::abs(pApex) <= cutoff;
+        const double factor = coneOk ? 1.0 - dgamma * twoMu / sNorm : 1.0; // eq. 35
+        if (apexOk) {
+            tr[0] = tr[3] = tr[5] = pApex;
+            tr[1] = tr[2] = tr[4] = 0.0;
+        }
+        if (coneOk) {
+            tr[0] = factor * sxx + pReturned;
+            tr[3] = factor * syy + pReturned;
+            tr[5] = factor * szz + pReturned;
+            tr[1] *= factor;
+            tr[2] *= factor;
+            tr[4] *= factor;
+        }
+        for (int k = 0; k < 6; ++k) t[k][l] = tr[k];
+        dgammaPlastic[l] = coneOk ? dgamma : (apexOk ? dgammaApex : 0.0);
+        kind[l] = elasticOk ? elasticLane : (coneOk ? coneLane : (apexOk ? apexLane : scalar));
+        anyScalar |= (elasticOk || coneOk || apexOk) ? 0 : 1;
+    }
+
+    // The remaining lanes (cut-off, hardening, or within the margins): the scalar integrate()
+    // from the objective stress.
+    if (anyScalar) {
+        static constexpr int row[6] = {0, 0, 0, 1, 1, 2}, col[6] = {0, 1, 2, 1, 2, 2};
+        for (int l = 0; l < count; ++l) {
+            if (kind[l] != scalar) continue;
+            Eigen::Matrix3d gamma, sigma;
+            for (int k = 0; k < 6; ++k) {
+                gamma(row[k], col[k]) = gamma(col[k], row[k]) = b.strainIncrement[k][l];
+                sigma(row[k], col[k]) = sigma(col[k], row[k]) = b.stress[k][l];
+            }
+            integrate(gamma, sigma, b.q[l]);
+            for (int k = 0; k < 6; ++k) t[k][l] = sigma(row[k], col[k]); // symmetric: the scalar return keeps it so
+        }
+    }
+#pragma omp simd
+    for (int l = 0; l < L; ++l)
+        for (int k = 0; k < 6; ++k) b.stress[k][l] = t[k][l];
+    // The strength the scalar code stores (without hardening a return leaves it unchanged).
+    for (int l = 0; l < count; ++l) {
+        if (kind[l] == scalar) continue;
+        double* q = b.q[l];
+        if (kind[l] != elasticLane) q[equivalentPlasticStrain] = epsBar[l] + sqrtTwoThirds * dgammaPlastic[l];
+        q[cohesion] = cN[l];
+        q[frictionAngle] = phiN[l];
+        q[dilationAngle] = psiN[l];
+    }
+}
+
 double DruckerPrager::plasticReturn(const Eigen::Matrix3d& sTrial, double sNorm, double pTrial, const double* q,
                                     bool onCutoff, Eigen::Matrix3d& stress) const
 {

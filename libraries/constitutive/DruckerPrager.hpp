@@ -174,6 +174,16 @@ public:
     /// (The using-declaration keeps any other overload of the base, e.g. a batched one, visible.)
     using ConstitutiveModel::integrate;
     void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, double* q) const override;
+    /// The same update for up to `lanes` bonds (the vectorised 2D kernel): the elastic predictor,
+    /// the strength of each bond and the yield / cut-off check for all lanes in plain arrays, in a
+    /// loop the compiler vectorises; only the lanes that yield (or lie within round-off of the yield
+    /// surface or the cut-off) go through the scalar integrate() above. Every lane's stress and
+    /// internal variables are bit-identical to the scalar integrate(): the elastic lanes repeat its
+    /// operations in its order (no FMA contraction: ISO C++ mode), the others are that function.
+    /// Trigonometry only for bonds whose friction angle differs from the dictionary's phi0 and psi0
+    /// (a per-particle friction field, or softening of phi). Lanes past `count` are never read
+    /// through their q pointers, nor written.
+    void integrate(Batch& batch) const override;
 
     /// Eq. 18 at the bond's current strength, strengthAt(q, q[equivalentPlasticStrain]).
     double yieldFunction(const Eigen::Matrix3d& stress, const double* q) const;

@@ -1,0 +1,267 @@
+// The batched update DruckerPrager::integrate(Batch&) (the vectorised plane-strain kernel's call)
+// against the scalar integrate() bond by bond, the independent reference here: random batches of
+// 1..8 lanes mixing elastic steps, returns to the cone, to the apex and to the tension cut-off,
+// states on the yield surface (the margin), plane-strain and full 3D increments, per-bond
+// strengths (random cohesion / friction fields) and softening / hardening parameter sets.
+//
+// What must agree, and why:
+//   - elastic lanes: bit-identical stress and internal variables (the batch repeats the scalar
+//     elastic predictor's operations in its order; ISO C++ mode, so no FMA contraction);
+//   - models with hardening or softening: every lane bit-identical (yielding lanes ARE the scalar
+//     code);
+//   - models without hardening: the returns to the cone and the apex are closed forms in the batch.
+//     The stress and epsBar then agree to round-off: the scalar Newton iteration stops at
+//     |f| <= 8 eps of the stresses involved and the batch sums ||s|| in another order, both about
+//     10 eps from the exact return; the tolerance is 1e-12 of the stress scale (about 4500 eps): far
+//     below any modelling error (a missing K B(phi) B(psi) term in the return is off by ~1e-1), far
+//     above round-off. The strength variables (c, phi, psi and the initial values) stay bit-identical.
+// Also: lanes past `count` are never read through their q pointers nor written (the kernel points
+// them at lane 0's variables; here they are null or lane 0's), and elastic lanes follow Hooke's law
+// written from E and nu (Support.hpp), an outside check of the predictor itself.
+
+#include "Support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <random>
+#include <string>
+
+using namespace periSlide;
+using namespace periSlide::test;
+
+namespace {
+
+constexpr int L = ConstitutiveModel::lanes;
+constexpr int row[6] = {0, 0, 0, 1, 1, 2}, col[6] = {0, 1, 2, 1, 2, 2};
+
+struct NamedModel {
+    std::string name;
+    DruckerPrager::Parameters parameters;
+    bool hardening() const { return parameters.Hc != 0 || parameters.Hphi != 0 || parameters.Hpsi != 0; }
+};
+
+std::vector<NamedModel> models()
+{
+    std::vector<NamedModel> m;
+    // The method paper's Table 2 soil (E 30 MPa, nu 0.25; rho does not matter here).
+    m.push_back({"table2", soilParameters(5e3, 15, 0, -1)});
+    m.push_back({"dilatant", soilParameters(8e3, 30, 10, 0)});
+    m.push_back({"sand", soilParameters(0, 35, 5, 1)});
+    auto cut = soilParameters(1e4, 25, 5, -1);
+    cut.tensionCutoff = 2e3; // below the apex c cot(25) = 21 kPa
+    m.push_back({"cutoff", cut});
+    auto soft = soilParameters(6e3, 25, 8, 1);
+    soft.Hc = -2e5;
+    soft.residualCohesion = 1e3;
+    soft.Hphi = -100;
+    soft.residualFrictionAngle = 10;
+    soft.Hpsi = -50;
+    soft.residualDilationAngle = 0;
+    m.push_back({"softening", soft});
+    auto hard = soilParameters(3e3, 20, 20, -0.5); // psi = phi: the clamp psi <= phi
+    hard.Hc = 5e5;
+    hard.residualCohesion = 2e4;
+    hard.tensionCutoff = 1e3;
+    m.push_back({"hardeningCutoff", hard});
+    return m;
+}
+
+enum class Kind { elastic, cone, apex, cutoff, onSurface };
+
+/// One lane's input: the objective stress, the strain increment, the internal variables.
+struct LaneInput {
+    Eigen::Matrix3d stress, strain;
+    std::vector<double> q;
+};
+
+/// A random lane aimed at one kind of step (the reference decides what it really is).
+LaneInput randomLane(const DruckerPrager& m, Kind kind, bool planeStrain, std::mt19937& rng)
+{
+    std::uniform_real_distribution<double> u(0, 1);
+    LaneInput in;
+    in.q = freshState(m);
+    const auto& par = m.parameters();
+    // Per-bond strength (a cohesion field; sometimes a friction field, which needs trigonometry)
+    // and an earlier plastic history.
+    const double c0 = par.cohesion * (0.5 + u(rng));
+    const double phi0 = u(rng) < 0.3 ? par.frictionAngle * (0.8 + 0.2 * u(rng)) : par.frictionAngle;
+    m.setInitialStrength(in.q.data(), c0, phi0, std::min(par.dilationAngle, phi0));
+    if (u(rng) < 0.5) in.q[DruckerPrager::equivalentPlasticStrain] = 0.05 * u(rng);
+    const auto [c, phi, psi] = m.strengthAt(in.q.data(), in.q[DruckerPrager::equivalentPlasticStrain]);
+    const double A = DruckerPrager::coefficientA(phi * degree, par.beta);
+    const double B = DruckerPrager::coefficientB(phi * degree, par.beta);
+
+    // A stress inside the cone (a fraction of the strength at a compressive mean stress).
+    const double p0 = kind == Kind::cutoff ? 0.0 : -(5e3 + 2e5 * u(rng));
+    Eigen::Matrix3d dir = deviator(randomSymmetric(rng, 1.0));
+    if (planeStrain) dir(0, 2) = dir(2, 0) = dir(1, 2) = dir(2, 1) = 0.0;
+    dir /= dir.norm();
+    const double strength = A * c - B * p0;
+    const double fraction = kind == Kind::onSurface ? 1.0 : 0.9 * u(rng);
+    in.stress = p0 * Eigen::Matrix3d::Identity() + fraction * strength * dir;
+    if (kind == Kind::onSurface) {
+        // Return a slightly overstressed state with the scalar code itself: that leaves it on the
+        // cone to round-off; then a zero or tiny increment (fTrial within round-off of 0).
+        in.stress = p0 * Eigen::Matrix3d::Identity() + 1.01 * strength * dir;
+        m.integrate(Eigen::Matrix3d::Zero(), in.stress, in.q.data());
+    }
+
+    Eigen::Matrix3d de = Eigen::Matrix3d::Zero();
+    switch (kind) {
+    case Kind::elastic: de = randomSymmetric(rng, 1e-7); break;
+    case Kind::cone: de = deviator(randomSymmetric(rng, 2e-3)) - 1e-4 * u(rng) * Eigen::Matrix3d::Identity(); break;
+    case Kind::apex: de = (1e-2 + 1e-2 * u(rng)) * Eigen::Matrix3d::Identity() + randomSymmetric(rng, 1e-4); break;
+    case Kind::cutoff: de = (3e-4 + 3e-4 * u(rng)) * Eigen::Matrix3d::Identity() + randomSymmetric(rng, 3e-5); break;
+    case Kind::onSurface: de = u(rng) < 0.5 ? Eigen::Matrix3d::Zero() : randomSymmetric(rng, 1e-15); break;
+    }
+    if (planeStrain) de(2, 2) = de(0, 2) = de(2, 0) = de(1, 2) = de(2, 1) = 0.0;
+    in.strain = de;
+    return in;
+}
+
+struct Counts {
+    int elastic = 0, cone = 0, apex = 0, cutoff = 0, lanes = 0;
+};
+
+/// Runs one batch and its scalar reference; checks every lane; tallies what the reference did.
+void checkBatch(const DruckerPrager& m, bool hardening, std::vector<LaneInput> in, bool aliasPadding, Counts& counts,
+                const std::string& what)
+{
+    const int count = static_cast<int>(in.size());
+    const int nq = m.nInternalVariables();
+    ConstitutiveModel::Batch batch;
+    batch.count = count;
+    std::vector<std::vector<double>> qBatch(count), qRef(count);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (int l = 0; l < L; ++l)
+        for (int k = 0; k < 6; ++k) {
+            batch.stress[k][l] = l < count ? in[l].stress(row[k], col[k]) : nan; // padding: garbage
+            batch.strainIncrement[k][l] = l < count ? in[l].strain(row[k], col[k]) : nan;
+        }
+    for (int l = 0; l < count; ++l) qBatch[l] = qRef[l] = in[l].q;
+    for (int l = 0; l < L; ++l) batch.q[l] = l < count ? qBatch[l].data() : (aliasPadding ? qBatch[0].data() : nullptr);
+
+    m.integrate(batch);
+
+    const double twoMu = 2.0 * m.shearModulus();
+    for (int l = 0; l < count; ++l) {
+        Eigen::Matrix3d ref = in[l].stress;
+        m.integrate(in[l].strain, ref, qRef[l].data());
+        Eigen::Matrix3d got;
+        for (int k = 0; k < 6; ++k) got(row[k], col[k]) = got(col[k], row[k]) = batch.stress[k][l];
+
+        // What the reference did.
+        Eigen::Matrix3d trial = in[l].stress + fromVoigtStress(hookeStiffness(m.parameters().E, m.parameters().nu) *
+                                                                toVoigtStrain(in[l].strain));
+        const bool plasticStrain = qRef[l][DruckerPrager::equivalentPlasticStrain] != in[l].q[DruckerPrager::equivalentPlasticStrain];
+        const double pRef = ref.trace() / 3.0;
+        const double stressScale = trial.cwiseAbs().maxCoeff() + m.parameters().cohesion + 1.0;
+        const bool onCutoff = std::abs(pRef - m.parameters().tensionCutoff) <= 1e-12 * stressScale;
+        const bool atApex = plasticStrain && deviator(ref).norm() <= 1e-12 * stressScale;
+        const bool elastic = !plasticStrain && !onCutoff;
+        ++counts.lanes;
+        if (elastic) ++counts.elastic;
+        else if (onCutoff) ++counts.cutoff;
+        else if (atApex) ++counts.apex;
+        else ++counts.cone;
+
+        const std::string where = what + ", lane " + std::to_string(l) + " of " + std::to_string(count);
+        if (elastic) {
+            // The predictor itself, against Hooke's law from E and nu (round-off of a 6x6 inverse).
+            EXPECT_LT((got - trial).cwiseAbs().maxCoeff(), 1e-9 * stressScale) << where;
+        }
+        if (elastic || hardening) {
+            for (int k = 0; k < 6; ++k) EXPECT_EQ(got(row[k], col[k]), ref(row[k], col[k])) << where << ", component " << k;
+            for (int i = 0; i < nq; ++i) EXPECT_EQ(qBatch[l][i], qRef[l][i]) << where << ", variable " << i;
+        } else {
+            const double tol = 1e-12 * stressScale; // see the head of this file
+            EXPECT_LT((got - ref).cwiseAbs().maxCoeff(), tol) << where;
+            for (int i = 0; i < nq; ++i) {
+                if (i == DruckerPrager::equivalentPlasticStrain)
+                    EXPECT_NEAR(qBatch[l][i], qRef[l][i], tol / twoMu + 1e-15 * qRef[l][i]) << where;
+                else
+                    EXPECT_EQ(qBatch[l][i], qRef[l][i]) << where << ", variable " << i;
+            }
+        }
+    }
+}
+
+} // namespace
+
+TEST(DruckerPragerBatch, RandomBatchesAgreeWithTheScalarUpdateLaneByLane)
+{
+    std::mt19937 rng(20261213);
+    std::uniform_int_distribution<int> countOf(1, L), kindOf(0, 4);
+    for (const auto& nm : models()) {
+        const DruckerPrager m(nm.parameters);
+        Counts counts;
+        for (int trial = 0; trial < 2000; ++trial) {
+            const int count = countOf(rng);
+            const bool planeStrain = trial % 2 == 0;
+            std::vector<LaneInput> in;
+            for (int l = 0; l < count; ++l) in.push_back(randomLane(m, static_cast<Kind>(kindOf(rng)), planeStrain, rng));
+            checkBatch(m, nm.hardening(), in, trial % 3 == 0, counts,
+                       nm.name + ", batch " + std::to_string(trial) + (planeStrain ? " (plane strain)" : " (3D)"));
+        }
+        // Every kind of step occurred (else the comparison above proves little).
+        std::cout << "[ " << nm.name << " ] " << counts.lanes << " lanes: " << counts.elastic << " elastic, " << counts.cone
+                  << " cone, " << counts.apex << " apex, " << counts.cutoff << " cut-off\n";
+        EXPECT_GT(counts.elastic, counts.lanes / 10) << nm.name;
+        EXPECT_GT(counts.cone, counts.lanes / 10) << nm.name;
+        // (A cut-off below the apex c cot(phi) leaves no apex to return to.)
+        if (std::isfinite(nm.parameters.tensionCutoff)) EXPECT_GT(counts.cutoff, counts.lanes / 20) << nm.name;
+        else EXPECT_GT(counts.apex, counts.lanes / 20) << nm.name;
+    }
+}
+
+TEST(DruckerPragerBatch, PathsOfManyStepsStayWithTheScalarUpdate)
+{
+    // Eight bonds driven through 400 steps of random loading (shear, compression, extension): the
+    // batch and the scalar update side by side. With softening every lane stays bit-identical; without
+    // hardening the round-off of the closed-form returns does not grow (a return mapping is
+    // non-expansive), so 1e-11 of the stress scale after 400 steps bounds it with room.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (const auto& nm : models()) {
+        const DruckerPrager m(nm.parameters);
+        ConstitutiveModel::Batch batch;
+        batch.count = L;
+        std::vector<std::vector<double>> qBatch(L, freshState(m)), qRef(L, freshState(m));
+        std::vector<Eigen::Matrix3d> ref(L, -5e4 * Eigen::Matrix3d::Identity());
+        for (int l = 0; l < L; ++l) {
+            batch.q[l] = qBatch[l].data();
+            for (int k = 0; k < 6; ++k) batch.stress[k][l] = ref[l](row[k], col[k]);
+        }
+        int plasticSteps = 0;
+        for (int step = 0; step < 400; ++step) {
+            for (int l = 0; l < L; ++l) {
+                Eigen::Matrix3d de = randomSymmetric(rng, 2e-4);
+                de += 1e-4 * u(rng) * Eigen::Matrix3d::Identity();
+                if (l % 2 == 0) de(2, 2) = de(0, 2) = de(2, 0) = de(1, 2) = de(2, 1) = 0.0;
+                for (int k = 0; k < 6; ++k) batch.strainIncrement[k][l] = de(row[k], col[k]);
+                const Eigen::Matrix3d trial =
+                    ref[l] + fromVoigtStress(hookeStiffness(nm.parameters.E, nm.parameters.nu) * toVoigtStrain(de));
+                m.integrate(de, ref[l], qRef[l].data());
+                plasticSteps += (ref[l] - trial).norm() > 1e-6 * trial.norm() ? 1 : 0; // returned (cone, apex or cut-off)
+            }
+            m.integrate(batch);
+        }
+        EXPECT_GT(plasticSteps, 8 * 400 / 10) << nm.name << ": the paths should yield in a tenth of the steps at least";
+        for (int l = 0; l < L; ++l) {
+            const double scale = ref[l].cwiseAbs().maxCoeff() + nm.parameters.cohesion + 1.0;
+            for (int k = 0; k < 6; ++k) {
+                if (nm.hardening()) EXPECT_EQ(batch.stress[k][l], ref[l](row[k], col[k])) << nm.name << ", lane " << l;
+                else EXPECT_NEAR(batch.stress[k][l], ref[l](row[k], col[k]), 1e-11 * scale) << nm.name << ", lane " << l;
+            }
+            for (int i = 0; i < m.nInternalVariables(); ++i) {
+                if (nm.hardening() || i != DruckerPrager::equivalentPlasticStrain) {
+                    EXPECT_EQ(qBatch[l][i], qRef[l][i]) << nm.name << ", lane " << l << ", variable " << i;
+                } else {
+                    EXPECT_NEAR(qBatch[l][i], qRef[l][i], 1e-11 * (scale / (2 * m.shearModulus()) + qRef[l][i]))
+                        << nm.name << ", lane " << l;
+                }
+            }
+        }
+    }
+}
