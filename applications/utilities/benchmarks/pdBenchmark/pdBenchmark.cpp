@@ -5,7 +5,13 @@
 //   block  a 3D cube of 46^3 = 97,336 particles, delta = 3 dx.
 // A "bond update" is one bond's F_xi, stress update and force state in one step. The figure for
 // the slope is also given as the time of the method paper's run (31,700 steps).
+// -material picks the soil: linearElastic (default), druckerPrager (the method paper's Table 2: c 5 kPa,
+// phi 15 deg, psi 0, the seismic-slope tutorial's soil) or druckerPragerSoftening (the same soil with
+// softening of c and phi, so that yielded bonds take the trigonometric path). The loading is gravity
+// switched on at rest with a fixed base, so with Drucker-Prager part of the slope yields: the share of
+// bonds with plastic strain at the end is printed beside the figures.
 
+#include "constitutive/DruckerPrager.hpp"
 #include "constitutive/LinearElastic.hpp"
 #include "core/Application.hpp"
 #include "core/ArgumentParser.hpp"
@@ -58,6 +64,38 @@ ParticleCloud blockCloud(int n)
 }
 
 std::vector<int> threadCounts = {1, 2};
+std::string materialName = "linearElastic";
+
+std::unique_ptr<ConstitutiveModel> benchmarkMaterial()
+{
+    if (materialName == "linearElastic") return std::make_unique<LinearElastic>(2500, 30e6, 0.25);
+    DruckerPrager::Parameters p; // the method paper's Table 2
+    p.rho = 2500;
+    p.E = 30e6;
+    p.nu = 0.25;
+    p.cohesion = 5e3;
+    p.frictionAngle = 15;
+    p.dilationAngle = 0;
+    p.beta = -1;
+    if (materialName == "druckerPragerSoftening") {
+        p.Hc = -2e5;
+        p.residualCohesion = 1e3;
+        p.Hphi = -100;
+        p.residualFrictionAngle = 10;
+    }
+    return std::make_unique<DruckerPrager>(p);
+}
+
+/// The share of bonds with non-zero equivalent plastic strain (Drucker-Prager only; -1 otherwise).
+template <int Dim> double yieldedShare(const ExplicitSolver<Dim>& solver)
+{
+    const auto& bonds = solver.state().bonds;
+    if (materialName == "linearElastic" || bonds.nBonds == 0) return -1;
+    std::size_t n = 0;
+    for (std::size_t b = 0; b < bonds.nBonds; ++b)
+        n += bonds.internal[b * bonds.nInternal + DruckerPrager::equivalentPlasticStrain] > 0 ? 1 : 0;
+    return static_cast<double>(n) / static_cast<double>(bonds.nBonds);
+}
 
 template <int Dim> void measure(const std::string& name, const ParticleCloud& cloud, int steps, double paperSteps)
 {
@@ -67,7 +105,7 @@ template <int Dim> void measure(const std::string& name, const ParticleCloud& cl
     const auto t0 = std::chrono::steady_clock::now();
     Vec g = Vec::Zero();
     g[Dim - 1] = -9.81;
-    ExplicitSolver<Dim> solver(cloud, props, std::make_unique<LinearElastic>(2500, 30e6, 0.25), g);
+    ExplicitSolver<Dim> solver(cloud, props, benchmarkMaterial(), g);
     std::vector<label> base;
     for (std::size_t i = 0; i < cloud.size(); ++i)
         if (cloud.positions[i][Dim - 1] < cloud.dx) base.push_back(static_cast<label>(i));
@@ -75,7 +113,7 @@ template <int Dim> void measure(const std::string& name, const ParticleCloud& cl
     const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double dt = 0.5 * solver.cflTimeStep();
     auto& model = solver.model();
-    std::cout << name << ": " << model.nParticles() << " particles, " << model.nBonds() << " bonds, "
+    std::cout << name << ", " << materialName << ": " << model.nParticles() << " particles, " << model.nBonds() << " bonds, "
               << model.nUniqueBlocks() << " distinct neighbourhoods, set-up " << std::setprecision(3) << setup << " s\n";
     for (int threads : threadCounts) {
         omp_set_num_threads(threads);
@@ -88,6 +126,20 @@ template <int Dim> void measure(const std::string& name, const ParticleCloud& cl
         std::cout << "    " << threads << " thread" << (threads > 1 ? "s" : " ") << ": " << std::setprecision(4)
                   << wall / steps * 1e3 << " ms/step, " << rate / 1e6 << " M bond updates/s";
         if (paperSteps > 0) std::cout << ", " << std::setprecision(3) << wall / steps * paperSteps << " s for " << paperSteps << " steps";
+        const double share = yieldedShare(solver);
+        if (share >= 0) {
+            // One more (untimed) step: the share of bonds that yield in it, what the fast elastic path misses.
+            const std::vector<double> before = solver.state().bonds.internal;
+            solver.step(dt, 0.0, g);
+            const auto& bonds = solver.state().bonds;
+            std::size_t yielding = 0;
+            for (std::size_t b = 0; b < bonds.nBonds; ++b) {
+                const std::size_t i = b * bonds.nInternal + DruckerPrager::equivalentPlasticStrain;
+                yielding += bonds.internal[i] != before[i] ? 1 : 0;
+            }
+            std::cout << ", " << std::setprecision(3) << 100 * share << " % of bonds yielded, "
+                      << 100.0 * static_cast<double>(yielding) / static_cast<double>(bonds.nBonds) << " % in the last step";
+        }
         std::cout << "\n";
     }
 }
@@ -103,8 +155,13 @@ int main(int argc, char** argv)
         args.addOption("blockSize", "N", "particles per edge of the 3D block (default 46: 97,336 particles)");
         args.addBoolOption("noBlock", "skip the 3D block");
         args.addOption("threads", "N", "time only with N threads (default: 1 and 2)");
+        args.addOption("material", "NAME", "linearElastic (default), druckerPrager or druckerPragerSoftening");
         args.parse(argc, argv);
         args.printBanner(std::cout);
+        materialName = args.optionOrDefault("material", "linearElastic");
+        if (materialName != "linearElastic" && materialName != "druckerPrager" && materialName != "druckerPragerSoftening")
+            throw Error("pdBenchmark: -material must be linearElastic, druckerPrager or druckerPragerSoftening, got '" +
+                        materialName + "'");
         if (args.found("threads")) threadCounts = {static_cast<int>(args.optionInteger("threads"))};
         const int steps = args.found("steps") ? static_cast<int>(args.optionInteger("steps")) : 2000;
         measure<2>("slope (2D plane strain, delta = 3 dx)", slopeCloud(), steps, 31700);
