@@ -1,8 +1,10 @@
 #!/bin/sh
-# runTutorial.sh SOURCE_DIR BUILD_DIR TUTORIAL WORK_DIR: clone the tutorial, run its Allrun, and
-# check the outputs every tutorial promises (particles, VTK series).
+# runTutorial.sh SOURCE_DIR BUILD_DIR TUTORIAL WORK_DIR [END_TIME]: clone the tutorial, run its
+# Allrun, and check the outputs every tutorial promises (particles, VTK series). With END_TIME the
+# solver stops there (system/controlDict endTime, and PERISLIDE_END_TIME for the cases a sweep
+# tutorial makes), so that the test suite runs every stage of a long tutorial in seconds.
 set -eu
-src=$1; build=$2; tutorial=$3; work=$4
+src=$1; build=$2; tutorial=$3; work=$4; endTime=${5:-}
 name=$(basename "$tutorial")
 export PERISLIDE_BUILD_DIR=$build PERISLIDE_DIR=$src
 . "$src/etc/bashrc"
@@ -10,6 +12,11 @@ rm -rf "$work/$name"
 mkdir -p "$work"
 pdCloneCase "$src/tutorials/$tutorial" "$work/$name"
 cd "$work/$name"
+if [ -n "$endTime" ]; then
+    . "$src/etc/RunFunctions"
+    export PERISLIDE_END_TIME=$endTime
+    if grep -q "^endTime[[:space:]]" system/controlDict; then setEntry system/controlDict endTime "$endTime"; fi
+fi
 ./Allrun
 for f in constant/particles/cloudProperties constant/particles/positions "VTK/$name.pvd" "VTK/${name}_reference.vtu"; do
     [ -s "$f" ] || { echo "runTutorial: $tutorial did not write $f" >&2; exit 1; }
