@@ -1,0 +1,1 @@
+periSlide_add_application(surfaceProfile DEPENDS postProcessing particles core)
