@@ -252,14 +252,20 @@ void DruckerPrager::integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Mat
     // Elastic predictor, eq. 32.
     Eigen::Matrix3d trial = stress + 2.0 * mu_ * strainIncrement;
     trial.diagonal().array() += lambda_ * strainIncrement.trace();
+    // The strength of the previous step (recomputed from the initial values and epsBar, so that a
+    // solver may set the initial values alone, by name).
+    const auto [cN, phiN, psiN] = strengthAt(q, q[equivalentPlasticStrain]);
+    correct(trial, cN, phiN, psiN, coefficients(phiN), stress, q);
+}
+
+void DruckerPrager::correct(const Eigen::Matrix3d& trial, double cN, double phiN, double psiN, Coefficients atN,
+                            Eigen::Matrix3d& stress, double* q) const
+{
     const double pTrial = trial.trace() / 3.0;
     const Eigen::Matrix3d sTrial = trial - pTrial * Eigen::Matrix3d::Identity();
     const double sNorm = sTrial.norm();
 
-    // Yield check, eq. 33, with the strength of the previous step (recomputed from the initial values
-    // and epsBar, so that a solver may set the initial values alone, by name).
-    const auto [cN, phiN, psiN] = strengthAt(q, q[equivalentPlasticStrain]);
-    const Coefficients atN = coefficients(phiN);
+    // Yield check, eq. 33, with the strength of the previous step.
     const double fTrial = sNorm - (atN.A * cN - atN.B * pTrial);
     const double cutoff = par_.tensionCutoff;
     if (fTrial <= 0.0 && pTrial <= cutoff) {
@@ -355,73 +361,80 @@ void DruckerPrager::integrate(Batch& b) const
     enum Kind : int { scalar = 0, elasticLane = 1, coneLane = 2, apexLane = 3 };
     double t[6][L], dgammaPlastic[L];
     int kind[L];
-    int anyScalar = 0;
-#pragma omp simd reduction(| : anyScalar)
+    // Three loops: the trial stress and ||s_tr||^2 (no control flow, no sqrt, whose errno setting
+    // stops the vectoriser: GCC vectorises it), the square roots, then the decisions and the
+    // closed-form returns as selects (written branch-free; GCC 12 still compiles this one as scalar
+    // code, without calls or Eigen temporaries).
+    double p[L], squaredNorm[L], sNorm[L];
+#pragma omp simd
     for (int l = 0; l < L; ++l) {
         const double exx = b.strainIncrement[0][l], eyy = b.strainIncrement[3][l], ezz = b.strainIncrement[5][l];
         const double trace = exx + (eyy + ezz);
-        double tr[6];
-        for (int k = 0; k < 6; ++k) tr[k] = b.stress[k][l] + twoMu * b.strainIncrement[k][l];
-        tr[0] += lambda * trace;
-        tr[3] += lambda * trace;
-        tr[5] += lambda * trace;
-        const double p = (tr[0] + tr[3] + tr[5]) / 3.0;
-        const double sxx = tr[0] - p, syy = tr[3] - p, szz = tr[5] - p;
-        const double sNorm =
-            std::sqrt(sxx * sxx + syy * syy + szz * szz + 2.0 * (tr[1] * tr[1] + tr[2] * tr[2] + tr[4] * tr[4]));
-        const double diagonal = std::abs(tr[0]) + std::abs(tr[3]) + std::abs(tr[5]);
-        const double Ac = A[l] * cN[l], Bp = B[l] * p;
-        const double fTrial = sNorm - (Ac - Bp);
-        const double scale = sNorm + std::abs(Ac) + std::abs(Bp) + diagonal;
-        const bool elasticOk = fTrial + margin * scale <= 0.0 && p + margin * diagonal <= cutoff;
+        for (int k = 0; k < 6; ++k) t[k][l] = b.stress[k][l] + twoMu * b.strainIncrement[k][l];
+        t[0][l] += lambda * trace;
+        t[3][l] += lambda * trace;
+        t[5][l] += lambda * trace;
+        const double pl = (t[0][l] + t[3][l] + t[5][l]) / 3.0;
+        const double sxx = t[0][l] - pl, syy = t[3][l] - pl, szz = t[5][l] - pl;
+        p[l] = pl;
+        squaredNorm[l] =
+            sxx * sxx + syy * syy + szz * szz + 2.0 * (t[1][l] * t[1][l] + t[2][l] * t[2][l] + t[4][l] * t[4][l]);
+    }
+    for (int l = 0; l < L; ++l) sNorm[l] = std::sqrt(squaredNorm[l]);
+    int anyScalar = 0;
+#pragma omp simd reduction(| : anyScalar)
+    for (int l = 0; l < L; ++l) {
+        const double pl = p[l], sN = sNorm[l];
+        const double diagonal = std::abs(t[0][l]) + std::abs(t[3][l]) + std::abs(t[5][l]);
+        const double Ac = A[l] * cN[l], Bp = B[l] * pl;
+        const double fTrial = sN - (Ac - Bp);
+        const double scale = sN + std::abs(Ac) + std::abs(Bp) + diagonal;
+        // (& and | rather than && and ||: no short-circuit branches.)
+        const bool elasticOk = (fTrial + margin * scale <= 0.0) & (pl + margin * diagonal <= cutoff);
 
         // The closed-form cone return (psi's B from the cached coefficients, as coefficients() gives it).
         const double psi = psiN[l];
-        const bool psiCached = psi == phiDict || psi == psiDict;
+        const bool psiCached = (psi == phiDict) | (psi == psiDict);
         const double Bpsi = psi == phiDict ? atPhi0.B : atPsi0.B;
-        const double dgammaApex = sNorm / twoMu;
-        const double rApex = sNorm - twoMu * dgammaApex - (Ac - B[l] * (p - K * Bpsi * dgammaApex));
+        const double dgammaApex = sN / twoMu;
+        const double apexTerm = B[l] * K * Bpsi * dgammaApex;
+        const double rApex = sN - twoMu * dgammaApex - (Ac - B[l] * (pl - K * Bpsi * dgammaApex));
         const double dgamma = fTrial / (twoMu + B[l] * K * Bpsi);
-        const double pReturned = p - dgamma * K * Bpsi;
-        const bool coneOk = closedFormCone && psiCached && sNorm > 0.0 && fTrial - margin * scale > 0.0 &&
-                            rApex + margin * (scale + std::abs(B[l] * K * Bpsi * dgammaApex)) < 0.0 &&
-                            pReturned + margin * (diagonal + std::abs(pReturned)) <= cutoff;
+        const double pReturned = pl - dgamma * K * Bpsi;
+        const bool plastic = closedFormCone & psiCached & (fTrial - margin * scale > 0.0);
+        const bool coneOk = plastic & (sN > 0.0) & (rApex + margin * (scale + std::abs(apexTerm)) < 0.0) &
+                            (pReturned + margin * (diagonal + std::abs(pReturned)) <= cutoff);
         // Beyond the apex (the scalar code's test r(dgamma_apex) > 0; B > 0 there): p = A c / B, s = 0.
-        const double pApex = B[l] > 0.0 ? Ac / B[l] : 0.0;
-        const bool apexOk = closedFormCone && psiCached && B[l] > 0.0 && fTrial - margin * scale > 0.0 &&
-                            rApex - margin * (scale + std::abs(B[l] * K * Bpsi * dgammaApex)) > 0.0 &&
-                            pApex + margin * std::abs(pApex) <= cutoff;
-        const double factor = coneOk ? 1.0 - dgamma * twoMu / sNorm : 1.0; // eq. 35
-        if (apexOk) {
-            tr[0] = tr[3] = tr[5] = pApex;
-            tr[1] = tr[2] = tr[4] = 0.0;
-        }
-        if (coneOk) {
-            tr[0] = factor * sxx + pReturned;
-            tr[3] = factor * syy + pReturned;
-            tr[5] = factor * szz + pReturned;
-            tr[1] *= factor;
-            tr[2] *= factor;
-            tr[4] *= factor;
-        }
-        for (int k = 0; k < 6; ++k) t[k][l] = tr[k];
+        const double pApex = Ac / (B[l] > 0.0 ? B[l] : 1.0);
+        const bool apexOk = plastic & (B[l] > 0.0) & (rApex - margin * (scale + std::abs(apexTerm)) > 0.0) &
+                            (pApex + margin * std::abs(pApex) <= cutoff);
+        const double factor = 1.0 - dgamma * twoMu / (sN > 0.0 ? sN : 1.0); // eq. 35
+        // Every candidate computed, then selected.
+        const double txx = t[0][l], tyy = t[3][l], tzz = t[5][l], txy = t[1][l], txz = t[2][l], tyz = t[4][l];
+        const double cxx = factor * (txx - pl) + pReturned, cyy = factor * (tyy - pl) + pReturned,
+                     czz = factor * (tzz - pl) + pReturned, cxy = factor * txy, cxz = factor * txz, cyz = factor * tyz;
+        t[0][l] = coneOk ? cxx : (apexOk ? pApex : txx);
+        t[3][l] = coneOk ? cyy : (apexOk ? pApex : tyy);
+        t[5][l] = coneOk ? czz : (apexOk ? pApex : tzz);
+        t[1][l] = coneOk ? cxy : (apexOk ? 0.0 : txy);
+        t[2][l] = coneOk ? cxz : (apexOk ? 0.0 : txz);
+        t[4][l] = coneOk ? cyz : (apexOk ? 0.0 : tyz);
         dgammaPlastic[l] = coneOk ? dgamma : (apexOk ? dgammaApex : 0.0);
-        kind[l] = elasticOk ? elasticLane : (coneOk ? coneLane : (apexOk ? apexLane : scalar));
-        anyScalar |= (elasticOk || coneOk || apexOk) ? 0 : 1;
+        // (The three are exclusive: f > 0 or not, beyond the apex or not.)
+        kind[l] = elasticLane * int(elasticOk) + coneLane * int(coneOk) + apexLane * int(apexOk);
+        anyScalar |= 1 - int(elasticOk | coneOk | apexOk);
     }
 
-    // The remaining lanes (cut-off, hardening, or within the margins): the scalar integrate()
-    // from the objective stress.
+    // The remaining lanes (cut-off, hardening, or within the margins): the scalar integrate() from
+    // its trial stress on, with the strength computed above (no second strengthAt, no second trigonometry).
     if (anyScalar) {
         static constexpr int row[6] = {0, 0, 0, 1, 1, 2}, col[6] = {0, 1, 2, 1, 2, 2};
         for (int l = 0; l < count; ++l) {
             if (kind[l] != scalar) continue;
-            Eigen::Matrix3d gamma, sigma;
-            for (int k = 0; k < 6; ++k) {
-                gamma(row[k], col[k]) = gamma(col[k], row[k]) = b.strainIncrement[k][l];
-                sigma(row[k], col[k]) = sigma(col[k], row[k]) = b.stress[k][l];
-            }
-            integrate(gamma, sigma, b.q[l]);
+            // t holds this lane's trial stress, bit-identical to the scalar integrate()'s.
+            Eigen::Matrix3d trial, sigma;
+            for (int k = 0; k < 6; ++k) trial(row[k], col[k]) = trial(col[k], row[k]) = t[k][l];
+            correct(trial, cN[l], phiN[l], psiN[l], Coefficients{A[l], B[l]}, sigma, b.q[l]);
             for (int k = 0; k < 6; ++k) t[k][l] = sigma(row[k], col[k]); // symmetric: the scalar return keeps it so
         }
     }

@@ -174,15 +174,18 @@ public:
     /// (The using-declaration keeps any other overload of the base, e.g. a batched one, visible.)
     using ConstitutiveModel::integrate;
     void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, double* q) const override;
-    /// The same update for up to `lanes` bonds (the vectorised 2D kernel): the elastic predictor,
-    /// the strength of each bond and the yield / cut-off check for all lanes in plain arrays, in a
-    /// loop the compiler vectorises; only the lanes that yield (or lie within round-off of the yield
-    /// surface or the cut-off) go through the scalar integrate() above. Every lane's stress and
-    /// internal variables are bit-identical to the scalar integrate(): the elastic lanes repeat its
-    /// operations in its order (no FMA contraction: ISO C++ mode), the others are that function.
-    /// Trigonometry only for bonds whose friction angle differs from the dictionary's phi0 and psi0
-    /// (a per-particle friction field, or softening of phi). Lanes past `count` are never read
-    /// through their q pointers, nor written.
+    /// The same update for up to `lanes` bonds (the vectorised 2D kernel), in plain arrays: the
+    /// strength of each bond, the elastic predictor and ||s_tr|| in loops the compiler vectorises,
+    /// then the yield / cut-off check and, without hardening (Hc = Hphi = Hpsi = 0), the closed-form
+    /// return to the cone or to its apex. The other lanes (cut-off returns, any return with
+    /// hardening, lanes within round-off of a surface) go through the scalar integrate() above.
+    /// Elastic lanes are bit-identical to the scalar integrate() (its operations in its order; ISO
+    /// C++ mode, no FMA contraction), so are all lanes of a model with hardening; cone and apex
+    /// returns without hardening agree with it to round-off (about 1e-15 of the stresses: the scalar
+    /// Newton iteration stops at |f| <= 8 eps, and ||s|| is summed in another order). Trigonometry
+    /// only for bonds whose friction angle differs from the dictionary's phi0 and psi0 (a
+    /// per-particle friction field, or softening of phi). Lanes past `count` are never read through
+    /// their q pointers, nor written.
     void integrate(Batch& batch) const override;
 
     /// Eq. 18 at the bond's current strength, strengthAt(q, q[equivalentPlasticStrain]).
@@ -207,6 +210,13 @@ private:
     };
     /// A and B of eq. 18-19 for an angle in degrees (cached for the dictionary's phi0 and psi0).
     Coefficients coefficients(double degrees) const;
+
+    /// integrate() from its elastic trial stress on: the yield check (eq. 33) at the strength
+    /// (cN, phiN, psiN) = strengthAt(q, epsBar_n) with atN = coefficients(phiN), and the return.
+    /// The batched update calls it for the lanes it leaves to the scalar code, with the strength it
+    /// has already computed (bit-identical to strengthAt and coefficients).
+    void correct(const Eigen::Matrix3d& trial, double cN, double phiN, double psiN, Coefficients atN,
+                 Eigen::Matrix3d& stress, double* q) const;
 
     Parameters par_;
     Coefficients phi0Coefficients_{}, psi0Coefficients_{};
