@@ -20,6 +20,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <ctime>
 #include <iomanip>
 #include <iostream>
 
@@ -120,11 +121,17 @@ template <int Dim> void measure(const std::string& name, const ParticleCloud& cl
         solver.initialiseAccelerations(g);
         solver.step(dt, 0.0, g); // warm-up
         const auto t1 = std::chrono::steady_clock::now();
+        const std::clock_t c1 = std::clock();
         for (int n = 0; n < steps; ++n) solver.step(dt, 0.0, g);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+        // Processor time of the whole process (all threads): on a shared machine the wall time of a
+        // one-thread run includes waiting for the core, the processor time does not.
+        const double cpu = static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC;
         const double rate = static_cast<double>(model.nBonds()) * steps / wall;
         std::cout << "    " << threads << " thread" << (threads > 1 ? "s" : " ") << ": " << std::setprecision(4)
-                  << wall / steps * 1e3 << " ms/step, " << rate / 1e6 << " M bond updates/s";
+                  << wall / steps * 1e3 << " ms/step, " << rate / 1e6 << " M bond updates/s (processor time "
+                  << cpu / steps * 1e3 << " ms/step, "
+                  << static_cast<double>(model.nBonds()) * steps / cpu / 1e6 << " M bond updates/s of it)";
         if (paperSteps > 0) std::cout << ", " << std::setprecision(3) << wall / steps * paperSteps << " s for " << paperSteps << " steps";
         const double share = yieldedShare(solver);
         if (share >= 0) {
