@@ -1,0 +1,1 @@
+periSlide_add_test_suite(runoutTable DEPENDS postProcessing core)
