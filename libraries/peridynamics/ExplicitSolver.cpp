@@ -251,7 +251,7 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
             const double perStep = elapsed / static_cast<double>(s.step - firstStep);
             log << "t = " << std::setprecision(6) << s.step * dt << "  step " << s.step << "  stage " << st.name
                 << "  kinetic energy " << kineticEnergy() << " J  max |U| " << maxSpeed() << " m/s  ETA "
-                << std::setprecision(3) << perStep * static_cast<double>(nTotal - s.step) << " s" << failureSummary() << "\n"
+                << std::setprecision(3) << perStep * static_cast<double>(nTotal - s.step) << " s" << failureSummary() << std::endl // flushed: a log file shows the progress
                 << std::setprecision(6);
         }
         // A converged stage ends before the write, so that a restart written here resumes in the

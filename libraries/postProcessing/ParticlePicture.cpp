@@ -90,10 +90,10 @@ void drawParticlePicture(const Case& c, const ParticleCloud& cloud, const TimeDi
     const int pixelsY = std::clamp(static_cast<int>(pixelsX * height / width) + 160, 300, 1200);
     const double pointSize = std::clamp(0.9 * cloud.dx / width * pixelsX / 4.5, 0.2, 3.0);
     std::ostringstream plot;
-    plot << std::setprecision(6) << "set title '" << label << " at t = " << time.name << " s'\n"
+    plot << std::setprecision(6) << "set title '" << label << " at t = " << time.name << " s' noenhanced\n"
          << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
          << "set palette defined (0 '#30123b', 0.25 '#4686fb', 0.5 '#1ae4b6', 0.75 '#faba39', 1 '#7a0403')\n"
-         << "set cblabel '" << label << "'\n";
+         << "set cblabel '" << label << "' noenhanced\n";
     if (o.range) plot << "set cbrange [" << o.range->first << ":" << o.range->second << "]\n";
     plot << "set xrange [" << lo.x() - cloud.dx << ":" << hi.x() + cloud.dx << "]\n"
          << "set yrange [" << lo.y() - cloud.dx << ":" << hi.y() + cloud.dx << "]\n"

@@ -1,10 +1,19 @@
 # Case-level tests: every tutorial runs its Allrun in a copy under the build tree, with the
 # applications of this build on PATH; and applications fail cleanly on bad input.
 set(runner ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh)
-foreach(tutorial landslide/seismicSlope validation/gravitySlope validation/sandColumnCollapse)
+# TUTORIAL[:END_TIME]: a tutorial whose full run takes minutes is cut at END_TIME seconds of
+# simulated time (every stage and every utility of its Allrun still runs).
+foreach(entry landslide/seismicSlope:4 validation/gravitySlope:1.5 validation/sandColumnCollapse:0.04)
+  string(REPLACE ":" ";" parts ${entry})
+  list(GET parts 0 tutorial)
+  set(endTime "")
+  list(LENGTH parts nParts)
+  if(nParts GREATER 1)
+    list(GET parts 1 endTime)
+  endif()
   string(REPLACE "/" "_" testName ${tutorial})
   add_test(NAME tutorial_${testName}
-           COMMAND ${runner} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${tutorial} ${CMAKE_CURRENT_BINARY_DIR}/runs)
+           COMMAND ${runner} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${tutorial} ${CMAKE_CURRENT_BINARY_DIR}/runs ${endTime})
   set_tests_properties(tutorial_${testName} PROPERTIES TIMEOUT 900 LABELS tutorial)
 endforeach()
 
