@@ -103,6 +103,7 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
     intactRef_.assign(nb, 1);
     privateBlock_.assign(n, 0);
     invertedFlag_.assign(n, 0);
+    freshReference_.assign(n, 0);
     std::int64_t singular = -1;
     // Shape tensors once per distinct neighbourhood; sharers copy them bond by bond.
 #pragma omp parallel for schedule(dynamic, 16)
@@ -158,6 +159,10 @@ double BondAssociatedModel<Dim>::biasedWeight(double L, const Vec& u, double L2,
 
 template <int Dim> void BondAssociatedModel<Dim>::updateReference(std::size_t A, const std::vector<std::uint8_t>& intact)
 {
+    // The stored F_xi of A were computed with the old reference: the next stress update would take
+    // the difference to the new one for a strain increment (a jump that does not come from motion).
+    // The next kernel pass therefore only stores A's new F_xi and leaves its stresses as they are.
+    freshReference_[A] = 1;
     computeShapeTensors(A, intact);
     if (!precomputed_) return;
     // A particle whose bonds changed gets a block of its own, once: the one it had may be shared
@@ -509,7 +514,8 @@ void BondAssociatedModel<Dim>::runKernel(const std::vector<Vec>& x, BondState<Di
 #pragma omp for schedule(dynamic, 32)
         for (std::int64_t A = 0; A < n; ++A) {
             bool inverted = false;
-            bondForceStates(A, x, state, update, scratch, inverted);
+            bondForceStates(A, x, state, update && !freshReference_[A], scratch, inverted);
+            freshReference_[A] = 0;
             invertedFlag_[A] = inverted;
             anyInverted = anyInverted || inverted;
         }

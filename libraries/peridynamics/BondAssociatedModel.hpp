@@ -135,6 +135,7 @@ private:
     std::size_t nPairs_ = 0;
     std::vector<std::uint8_t> privateBlock_; // per particle: its block is its own (rebuilt after failure)
     std::vector<std::uint8_t> invertedFlag_;   // per particle, written by the thread that updates it
+    std::vector<std::uint8_t> freshReference_; // per particle: rebuilt since its F_xi was last stored
     std::vector<std::size_t> invertedParticles_;
     bool precomputed_ = true;
     int maxFamily_ = 0;

@@ -215,3 +215,38 @@ TEST(Failure, RestartAndThreadCountDoNotChangeWhichBondsBreak)
     EXPECT_EQ(straight->state().bonds.intact, resumed->state().bonds.intact);
     EXPECT_TRUE(std::filesystem::exists(c.timePath(timeName(80 * dt, 10)) / "failed"));
 }
+
+TEST(Failure, BreakingABondWithoutMotionChangesNoStress)
+{
+    // Rebuilding a particle's reference changes its F_xi under a non-affine deformation; that change
+    // is not a strain increment (nothing moved), so no stress may change because of it.
+    const double dx = 0.5;
+    const auto cloud = test::squareLattice(10, 10, dx);
+    auto solver = makeSolver(cloud);
+    auto& model = solver->model();
+    auto& s = solver->state();
+    std::uint64_t seed = 7;
+    for (auto& x : s.x)
+        for (int d = 0; d < 2; ++d) {
+            seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+            x[d] += 1e-3 * dx * (static_cast<double>(seed >> 11) / 9007199254740992.0 - 0.5);
+        }
+    model.updateBonds(s.x, s.bonds);
+    const auto before = s.bonds.stress;
+    const std::size_t A = 55; // an interior particle
+    const auto& fam = model.families();
+    const std::int64_t b = fam.offsets[A];
+    s.bonds.intact[b] = 0;
+    s.bonds.intact[fam.reverse[b]] = 0;
+    ASSERT_TRUE(model.rebuildReference(A, s.bonds.intact));
+    ASSERT_TRUE(model.rebuildReference(static_cast<std::size_t>(fam.neighbours[b]), s.bonds.intact));
+    model.updateBonds(s.x, s.bonds);
+    for (std::size_t k = 0; k < s.bonds.nBonds; ++k) {
+        if (!s.bonds.intact[k]) continue;
+        for (int c = 0; c < 6; ++c) ASSERT_EQ(s.bonds.stress[c * s.bonds.stride + k], before[c * s.bonds.stride + k]) << "bond " << k;
+    }
+    // The new F_xi are stored: a further step without motion changes nothing either.
+    model.updateBonds(s.x, s.bonds);
+    for (std::size_t k = 0; k < s.bonds.nBonds; ++k)
+        if (s.bonds.intact[k]) ASSERT_EQ(s.bonds.stress[k], before[k]) << "bond " << k;
+}
