@@ -382,8 +382,22 @@ void DruckerPrager::integrate(Batch& b) const
     }
     for (int l = 0; l < L; ++l) sNorm[l] = std::sqrt(squaredNorm[l]);
     int anyScalar = 0;
+    if (!closedFormCone) {
+        // With hardening only the elastic check: every return is the scalar code's.
 #pragma omp simd reduction(| : anyScalar)
-    for (int l = 0; l < L; ++l) {
+        for (int l = 0; l < L; ++l) {
+            const double pl = p[l], sN = sNorm[l];
+            const double diagonal = std::abs(t[0][l]) + std::abs(t[3][l]) + std::abs(t[5][l]);
+            const double Ac = A[l] * cN[l], Bp = B[l] * pl;
+            const double scale = sN + std::abs(Ac) + std::abs(Bp) + diagonal;
+            const bool elasticOk = (sN - (Ac - Bp) + margin * scale <= 0.0) & (pl + margin * diagonal <= cutoff);
+            kind[l] = elasticLane * int(elasticOk);
+            anyScalar |= 1 - int(elasticOk);
+        }
+    }
+    // Without hardening the check and the closed-form returns (no iterations with hardening: done above).
+#pragma omp simd reduction(| : anyScalar)
+    for (int l = 0; l < (closedFormCone ? L : 0); ++l) {
         const double pl = p[l], sN = sNorm[l];
         const double diagonal = std::abs(t[0][l]) + std::abs(t[3][l]) + std::abs(t[5][l]);
         const double Ac = A[l] * cN[l], Bp = B[l] * pl;
