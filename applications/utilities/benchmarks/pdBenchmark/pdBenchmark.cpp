@@ -6,7 +6,7 @@
 // A "bond update" is one bond's F_xi, stress update and force state in one step. The figure for
 // the slope is also given as the time of the method paper's run (31,700 steps).
 // -material picks the soil: linearElastic (default), druckerPrager (the method paper's Table 2: c 5 kPa,
-// phi 15 deg, psi 0, the seismic-slope tutorial's soil) or druckerPragerSoftening (the same soil with
+// phi 15 deg, psi 0, beta 1: the seismic-slope tutorial's soil) or druckerPragerSoftening (the same soil with
 // softening of c and phi, so that yielded bonds take the trigonometric path). The loading is gravity
 // switched on at rest with a fixed base, so with Drucker-Prager part of the slope yields: the share of
 // bonds with plastic strain at the end is printed beside the figures.
@@ -77,7 +77,7 @@ std::unique_ptr<ConstitutiveModel> benchmarkMaterial()
     p.cohesion = 5e3;
     p.frictionAngle = 15;
     p.dilationAngle = 0;
-    p.beta = -1;
+    p.beta = 1; // as the tutorial (the inner cone)
     if (materialName == "druckerPragerSoftening") {
         p.Hc = -2e5;
         p.residualCohesion = 1e3;
