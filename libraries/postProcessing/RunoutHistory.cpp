@@ -2,6 +2,7 @@
 
 #include "core/AtomicFile.hpp"
 #include "core/GnuplotFigure.hpp"
+#include "postProcessing/DisplacementField.hpp"
 
 #include <algorithm>
 #include <iomanip>
@@ -16,15 +17,12 @@ RunoutHistory computeRunoutHistory(const Case& c, const ParticleCloud& cloud, co
     maxDefinition.method = RunoutDefinition::Method::maxHorizontalDisplacement;
     maxDefinition.percentile = 100;
     for (const auto& t : times) {
-        const auto file = c.timePath(t.name) / "D";
-        if (!std::filesystem::exists(file)) {
+        const auto read = readDisplacementField(c, t.name, cloud.size());
+        if (!read) {
             log << "Time " << t.name << ": no D, skipped\n";
             continue;
         }
-        const auto D = readField<Vector3>(file);
-        if (D.size() != cloud.size())
-            throw IOError(file.string(), "holds " + std::to_string(D.size()) + " displacements for " +
-                                             std::to_string(cloud.size()) + " particles");
+        const auto& D = *read;
         RunoutSample s{t.value, runoutDistance(cloud.positions, D, definition), runoutDistance(cloud.positions, D, maxDefinition)};
         log << "Time " << std::setw(10) << t.name << "  run-out " << std::setw(12) << s.runout << " m   max horizontal D "
             << s.maxHorizontalDisplacement << " m\n";

@@ -8,6 +8,7 @@
 #include "core/FoamFile.hpp"
 #include "core/GnuplotFigure.hpp"
 #include "particles/ParticleCloud.hpp"
+#include "postProcessing/DisplacementField.hpp"
 #include "postProcessing/SurfaceProfile.hpp"
 
 #include <cmath>
@@ -67,14 +68,10 @@ int main(int argc, char** argv)
         std::string plot = "plot " + gnuplotQuoted(dir / "initial.dat") + " using 1:2 with lines lw 2 dt 2 lc rgb 'black' title 'initial'";
         double finalFront = initial.front, finalHeight = initial.largestHeight, finalTime = 0;
         for (const auto& t : selectTimes(c.times(), args.timeOptions())) {
-            const auto file = c.timePath(t.name) / "D";
-            if (!std::filesystem::exists(file)) continue;
-            const auto D = readField<Vector3>(file);
-            if (D.size() != cloud.size())
-                throw IOError(file.string(), "holds " + std::to_string(D.size()) + " displacements for " +
-                                                 std::to_string(cloud.size()) + " particles");
+            const auto D = readDisplacementField(c, t.name, cloud.size());
+            if (!D) continue;
             std::vector<Vector3> x(cloud.size());
-            for (std::size_t i = 0; i < x.size(); ++i) x[i] = cloud.positions[i] + D[i];
+            for (std::size_t i = 0; i < x.size(); ++i) x[i] = cloud.positions[i] + (*D)[i];
             const SurfaceProfile p = surfaceProfile(x, s);
             writeProfile(dir / (t.name + ".dat"), t.name, p);
             std::cout << "Time " << std::setw(10) << t.name << "  front " << p.front << " m (run-out " << p.front - initial.front
