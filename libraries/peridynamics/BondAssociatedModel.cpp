@@ -103,7 +103,6 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
     intactRef_.assign(nb, 1);
     privateBlock_.assign(n, 0);
     invertedFlag_.assign(n, 0);
-    freshReference_.assign(n, 0);
     std::int64_t singular = -1;
     // Shape tensors once per distinct neighbourhood; sharers copy them bond by bond.
 #pragma omp parallel for schedule(dynamic, 16)
@@ -159,12 +158,14 @@ double BondAssociatedModel<Dim>::biasedWeight(double L, const Vec& u, double L2,
 
 template <int Dim> void BondAssociatedModel<Dim>::updateReference(std::size_t A, const std::vector<std::uint8_t>& intact)
 {
-    // The stored F_xi of A were computed with the old reference: the next stress update would take
-    // the difference to the new one for a strain increment (a jump that does not come from motion).
-    // The next kernel pass therefore only stores A's new F_xi and leaves its stresses as they are.
-    freshReference_[A] = 1;
+    // The caller stores A's F_xi with the new reference (recomputeForceStates) before the next
+    // stress update: the change of F_xi from the old reference to the new is not a strain increment.
     computeShapeTensors(A, intact);
     if (!precomputed_) return;
+    // A particle with no intact bond is skipped by the kernel: it needs no block of its own.
+    bool anyIntact = false;
+    for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1] && !anyIntact; ++b) anyIntact = intact[b];
+    if (!anyIntact) return;
     // A particle whose bonds changed gets a block of its own, once: the one it had may be shared
     // by other particles (as their owner or as a sharer), which must keep theirs.
     if (!privateBlock_[A]) {
@@ -296,6 +297,13 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
 {
     const std::int64_t o = families_.offsets[A];
     const int n = families_.familySize(A);
+    // A failed particle (no intact bond) has no force state and nothing to update.
+    bool anyIntact = false;
+    for (int k = 0; k < n && !anyIntact; ++k) anyIntact = state.intact[o + k];
+    if (!anyIntact) {
+        for (int k = 0; k < n; ++k) t_[o + k].setZero();
+        return;
+    }
     const int nPad = padded(n);
     double* y = scratch;                        // Dim x n: deformed bonds Y<xi'> (SoA)
     double* ap = y + Dim * maxFamily_;          // Dim x Dim x nPad: alpha_xi P_xi (variational)
@@ -411,14 +419,26 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
 #pragma omp simd
         for (int c = 0; c < lanes; ++c) Fo[k][c] = f[c];
     }
-    for (int c = 0; c < lanes; ++c) batch.q[c] = state.internal.data() + (c < count ? b0 + c : b0) * state.nInternal;
+    // Broken bonds go through the material like padding lanes: F = I before and after (a zero
+    // increment) and internal variables in a scratch copy, so that nothing of theirs is updated.
+    constexpr int maxInternal = 16;
+    if (state.nInternal > maxInternal) throw Error("BondAssociatedModel: more than 16 internal variables per bond");
+    double brokenQ[lanes][maxInternal];
+    for (int c = 0; c < lanes; ++c) {
+        const std::int64_t b = b0 + (c < count ? c : 0);
+        batch.q[c] = state.internal.data() + b * state.nInternal;
+        if (c < count && !state.intact[b]) {
+            std::copy(batch.q[c], batch.q[c] + state.nInternal, brokenQ[c]);
+            batch.q[c] = brokenQ[c];
+        }
+    }
     // acc is (i * 2 + j): xx, xy, yx, yy.
     for (int c = 0; c < lanes; ++c) {
         Fn[0][c] = acc[0][c];
         Fn[1][c] = acc[2][c];
         Fn[2][c] = acc[1][c];
         Fn[3][c] = acc[3][c];
-        if (c >= count) {
+        if (c >= count || !state.intact[b0 + c]) {
             Fn[0][c] = Fn[3][c] = Fo[0][c] = Fo[3][c] = 1.0;
             Fn[1][c] = Fn[2][c] = Fo[1][c] = Fo[2][c] = 0.0;
         }
@@ -455,12 +475,12 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
     stressUpdate_->integrate(batch);                                      // eq. 43-44
     for (int c = 0; c < count; ++c) {
         const std::int64_t b = b0 + c;
-        for (int k = 0; k < 4; ++k) state.F[fromSoA[k] * st + b] = Fn[k][c];
         if (!state.intact[b]) {
             t_[b].setZero();
             for (int k = 0; k < 4; ++k) ap[k * nPad + c] = 0.0;
             continue;
         }
+        for (int k = 0; k < 4; ++k) state.F[fromSoA[k] * st + b] = Fn[k][c];
         for (int k = 0; k < 6; ++k) state.stress[k * st + b] = batch.stress[k][c];
         const double fxx = Fn[0][c], fyx = Fn[1][c], fxy = Fn[2][c], fyy = Fn[3][c];
         if (bad && !(fxx * fyy - fxy * fyx > 0)) inverted = true;
@@ -514,8 +534,7 @@ void BondAssociatedModel<Dim>::runKernel(const std::vector<Vec>& x, BondState<Di
 #pragma omp for schedule(dynamic, 32)
         for (std::int64_t A = 0; A < n; ++A) {
             bool inverted = false;
-            bondForceStates(A, x, state, update && !freshReference_[A], scratch, inverted);
-            freshReference_[A] = 0;
+            bondForceStates(A, x, state, update, scratch, inverted);
             invertedFlag_[A] = inverted;
             anyInverted = anyInverted || inverted;
         }
@@ -524,6 +543,29 @@ void BondAssociatedModel<Dim>::runKernel(const std::vector<Vec>& x, BondState<Di
     if (anyInverted)
         for (std::int64_t A = 0; A < n; ++A)
             if (invertedFlag_[A]) invertedParticles_.push_back(static_cast<std::size_t>(A));
+}
+
+template <int Dim>
+void BondAssociatedModel<Dim>::recomputeForceStates(const std::vector<Vec>& x, BondState<Dim>& state,
+                                                    const std::vector<std::size_t>& particles)
+{
+    const int threads = omp_get_max_threads();
+    const std::size_t need = scratchSize();
+    if (static_cast<int>(scratch_.size()) < threads || scratch_[0].size() < need) scratch_.assign(threads, std::vector<double>(need));
+    const std::int64_t m = static_cast<std::int64_t>(particles.size());
+#pragma omp parallel if (m >= 256)
+    {
+        double* scratch = scratch_[omp_get_thread_num()].data();
+#pragma omp for schedule(dynamic, 16)
+        for (std::int64_t k = 0; k < m; ++k) {
+            bool inverted = false;
+            bondForceStates(particles[k], x, state, false, scratch, inverted);
+            invertedFlag_[particles[k]] = inverted;
+        }
+    }
+    invertedParticles_.clear();
+    for (const std::size_t A : particles)
+        if (invertedFlag_[A]) invertedParticles_.push_back(A);
 }
 
 template <int Dim> void BondAssociatedModel<Dim>::throwIfInverted() const

@@ -94,7 +94,7 @@ public:
     void throwIfInverted() const override;
     const std::vector<std::size_t>& invertedParticles() const override { return invertedParticles_; }
     bool rebuildReference(std::size_t A, const std::vector<std::uint8_t>& intact) override;
-    void recomputeForceStates(const std::vector<Vec>& x, BondState<Dim>& state) override { runKernel(x, state, false); }
+    void recomputeForceStates(const std::vector<Vec>& x, BondState<Dim>& state, const std::vector<std::size_t>& particles) override;
 
     /// Eq. 12, the biased weight of bond (length L, direction u) for the neighbour (L2, u2).
     double biasedWeight(double L, const Vec& u, double L2, const Vec& u2) const;
@@ -135,7 +135,6 @@ private:
     std::size_t nPairs_ = 0;
     std::vector<std::uint8_t> privateBlock_; // per particle: its block is its own (rebuilt after failure)
     std::vector<std::uint8_t> invertedFlag_;   // per particle, written by the thread that updates it
-    std::vector<std::uint8_t> freshReference_; // per particle: rebuilt since its F_xi was last stored
     std::vector<std::size_t> invertedParticles_;
     bool precomputed_ = true;
     int maxFamily_ = 0;

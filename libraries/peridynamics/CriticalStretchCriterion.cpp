@@ -19,8 +19,9 @@ public:
             throw InputError(d.where(), "bondFailure (criticalStretch) needs exactly one of 'criticalStretch' (s0) and "
                                         "'energyReleaseRate' (Gc in J/m^2, s0 from eq. 17)");
         const bool planeStress = d.getOrDefault<bool>("planeStress", false);
-        if (planeStress && context.dimension != 2)
-            throw InputError(d.entry("planeStress").where, "planeStress applies to 2D cases only");
+        if (d.found("planeStress") && (context.dimension != 2 || given))
+            throw InputError(d.entry("planeStress").where,
+                             "planeStress chooses kappa' of eq. 17 in 2D: it needs energyReleaseRate in a 2D case");
         if (given) {
             s0_ = d.get<double>("criticalStretch");
             if (!(s0_ > 0)) throw InputError(d.entry("criticalStretch").where, "criticalStretch must be positive");

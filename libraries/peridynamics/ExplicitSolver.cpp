@@ -118,12 +118,16 @@ template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec
         s.x[i] += dt * s.v[i];
         if (ground) ground->enforce(s.x[i], s.v[i]);
     }
-    // Bonds stretched beyond their limit break (section 2.3) before the kinematics of the step.
-    if (failure) failure->breakBonds(s.x, s.bonds, model_);
-    // Every bond at the new positions (stress update, eq. 37-46, and force states).
+    // Every bond at the new positions (stress update, eq. 37-46, and force states), then failure
+    // (section 2.3): bonds stretched beyond their limit and inverted particles, with the force
+    // states of every particle that lost bonds recomputed.
     model_.updateBonds(s.x, s.bonds);
-    if (failure) failure->failInvertedParticles(s.x, s.bonds, model_);
-    else model_.throwIfInverted();
+    if (failure) {
+        const auto events = failure->apply(s.x, s.bonds, model_);
+        if (events.failedParticles > 0 && firstFailure_ < 0) firstFailure_ = events.firstFailed;
+    } else {
+        model_.throwIfInverted();
+    }
     // Forces gathered per particle, second half kick (damping implicit in v_n+1), constraints.
     const double denominator = 1.0 + 0.5 * c * dt;
 #pragma omp parallel for schedule(dynamic, 256) if (n >= parallelThreshold)
@@ -236,6 +240,11 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
         const double damping = dampingOf(st);
         const double tau = static_cast<double>(s.step + 1 - s.stageStartStep) * dt;
         step(dt, damping, bodyAcceleration(st, tau));
+        if (firstFailure_ >= 0 && !failureAnnounced_) {
+            log << "    t = " << s.step * dt << ": first particle failure (section 2.3), particle " << firstFailure_ << " at ("
+                << model_.referencePositions()[firstFailure_].transpose() << ") in the reference configuration\n";
+            failureAnnounced_ = true;
+        }
         bool stageDone = false;
         if (st.geostatic) {
             const double ke = kineticEnergy();
@@ -260,6 +269,7 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
         if (s.step % writeEvery == 0) writeNow();
     }
     writeNow();
+    model_.useStressUpdate(nullptr); // the material itself again, whichever stage the run ended in
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const double steps = static_cast<double>(s.step - firstStep);
     log << "\nEnd: " << steps << " steps in " << wall << " s wall time, "
@@ -349,8 +359,11 @@ template <int Dim> void ExplicitSolver<Dim>::readRestart(const std::filesystem::
     const auto stress = readField<SymmTensor>(dir / "bondStress");
     for (std::size_t b = 0; b < stress.size(); ++b)
         for (int k = 0; k < 6; ++k) s.bonds.stress[k * s.bonds.stride + b] = stress[b].component[k];
-    s.bonds.internal = readField<double>(dir / "bondInternal");
+    auto internal = readField<double>(dir / "bondInternal");
     const auto intact = readField<label>(dir / "bondIntact");
+    if (internal.size() != s.bonds.internal.size() || intact.size() != s.bonds.intact.size())
+        throw IOError(dir.string(), "restart state: bondInternal or bondIntact is of another size than this case's bonds");
+    s.bonds.internal = std::move(internal);
     for (std::size_t b = 0; b < intact.size(); ++b) s.bonds.intact[b] = static_cast<std::uint8_t>(intact[b]);
     const auto counters = readField<label>(dir / "counters");
     const auto scalars = readField<double>(dir / "scalars");

@@ -90,6 +90,8 @@ private:
     SolverState<Dim> state_;
     std::vector<Vec> force_;
     double rho_ = 0, dx_ = 0, height_ = 0;
+    std::int64_t firstFailure_ = -1;  // the first particle to fail in this run (announced once in the log)
+    bool failureAnnounced_ = false;
 };
 
 extern template class ExplicitSolver<2>;

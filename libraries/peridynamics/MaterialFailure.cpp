@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <sstream>
 
 namespace periSlide {
@@ -56,51 +57,76 @@ template <int Dim> std::string MaterialFailure<Dim>::describe() const
 }
 
 template <int Dim>
-std::int64_t MaterialFailure<Dim>::breakBonds(const std::vector<Vec>& x, BondState<Dim>& state, PeridynamicModel<Dim>& model)
+auto MaterialFailure<Dim>::apply(const std::vector<Vec>& x, BondState<Dim>& state, PeridynamicModel<Dim>& model) -> Events
 {
-    if (!criterion_) return 0;
+    Events events;
     const auto& fam = *families_;
     const std::int64_t n = static_cast<std::int64_t>(fam.nParticles());
-    const int threads = omp_get_max_threads();
-    if (static_cast<int>(currentLength_.size()) < threads)
-        currentLength_.assign(threads, std::vector<double>(static_cast<std::size_t>(fam.maxFamilySize())));
-    const int nq = state.nInternal;
-    // The criterion's verdict per bond (each thread writes its own particles' bonds only).
-#pragma omp parallel if (n >= parallelThreshold)
-    {
-        double* l = currentLength_[omp_get_thread_num()].data();
-#pragma omp for schedule(dynamic, 64)
-        for (std::int64_t A = 0; A < n; ++A) {
-            const std::int64_t o = fam.offsets[A];
-            const int m = fam.familySize(A);
-            for (int k = 0; k < m; ++k) l[k] = (x[fam.neighbours[o + k]] - x[A]).norm();
-            criterion_->findBreakingBonds(m, referenceLength_.data() + o, l, state.internal.data() + o * nq, nq, breaks_.data() + o);
-        }
-    }
-    // A bond breaks for both particles when either says so.
-    std::int64_t broken = 0;
-    bool any = false;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : broken) reduction(|| : any) if (n >= parallelThreshold)
-    for (std::int64_t A = 0; A < n; ++A) {
-        queued_[A] = 0;
-        for (std::int64_t b = fam.offsets[A]; b < fam.offsets[A + 1]; ++b)
-            if (state.intact[b] && (breaks_[b] || breaks_[fam.reverse[b]])) {
-                state.intact[b] = 0;
-                queued_[A] = 1;
-                ++broken;
-            }
-        any = any || queued_[A];
-    }
-    if (!any) return 0;
+    if (!model.invertedParticles().empty() && !particleFailure_) model.throwIfInverted();
     std::vector<std::size_t> queue;
-    for (std::int64_t A = 0; A < n; ++A)
-        if (queued_[A]) queue.push_back(static_cast<std::size_t>(A));
-    settle(std::move(queue), state, model);
-    return broken / 2; // each bond counted from both ends
+    if (criterion_) {
+        const int threads = omp_get_max_threads();
+        if (static_cast<int>(currentLength_.size()) < threads)
+            currentLength_.assign(threads, std::vector<double>(static_cast<std::size_t>(fam.maxFamilySize())));
+        const int nq = state.nInternal;
+        // The criterion's verdict per bond (each thread writes its own particles' bonds only).
+#pragma omp parallel if (n >= parallelThreshold)
+        {
+            double* l = currentLength_[omp_get_thread_num()].data();
+#pragma omp for schedule(dynamic, 64)
+            for (std::int64_t A = 0; A < n; ++A) {
+                const std::int64_t o = fam.offsets[A];
+                const int m = fam.familySize(A);
+                for (int k = 0; k < m; ++k) l[k] = (x[fam.neighbours[o + k]] - x[A]).norm();
+                criterion_->findBreakingBonds(m, referenceLength_.data() + o, l, state.internal.data() + o * nq, nq,
+                                              breaks_.data() + o);
+            }
+        }
+        // A bond breaks for both particles when either says so.
+        std::int64_t broken = 0;
+        bool any = false;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : broken) reduction(|| : any) if (n >= parallelThreshold)
+        for (std::int64_t A = 0; A < n; ++A) {
+            queued_[A] = 0;
+            for (std::int64_t b = fam.offsets[A]; b < fam.offsets[A + 1]; ++b)
+                if (state.intact[b] && (breaks_[b] || breaks_[fam.reverse[b]])) {
+                    state.intact[b] = 0;
+                    queued_[A] = 1;
+                    ++broken;
+                }
+            any = any || queued_[A];
+        }
+        events.brokenBonds = broken / 2; // each bond counted from both ends
+        if (any)
+            for (std::int64_t A = 0; A < n; ++A)
+                if (queued_[A]) queue.push_back(static_cast<std::size_t>(A));
+    }
+    for (const std::size_t A : model.invertedParticles()) failParticle(A, state, queue, events);
+    if (!queue.empty()) settle(std::move(queue), x, state, model, events);
+    return events;
 }
 
 template <int Dim>
-void MaterialFailure<Dim>::failParticle(std::size_t A, BondState<Dim>& state, std::vector<std::size_t>& touched) const
+auto MaterialFailure<Dim>::breakBonds(const std::vector<std::int64_t>& bonds, const std::vector<Vec>& x, BondState<Dim>& state,
+                                      PeridynamicModel<Dim>& model) -> Events
+{
+    Events events;
+    const auto& fam = *families_;
+    std::vector<std::size_t> queue;
+    for (const std::int64_t b : bonds) {
+        if (b < 0 || b >= static_cast<std::int64_t>(fam.nBonds())) throw Error("MaterialFailure::breakBonds: no bond " + std::to_string(b));
+        if (!state.intact[b]) continue;
+        state.intact[b] = state.intact[fam.reverse[b]] = 0;
+        ++events.brokenBonds;
+        queue.push_back(static_cast<std::size_t>(fam.neighbours[b]));
+        queue.push_back(static_cast<std::size_t>(fam.neighbours[fam.reverse[b]]));
+    }
+    if (!queue.empty()) settle(std::move(queue), x, state, model, events);
+    return events;
+}
+
+template <int Dim>
+void MaterialFailure<Dim>::failParticle(std::size_t A, BondState<Dim>& state, std::vector<std::size_t>& touched, Events& events) const
 {
     const auto& fam = *families_;
     for (std::int64_t b = fam.offsets[A]; b < fam.offsets[A + 1]; ++b) {
@@ -110,58 +136,55 @@ void MaterialFailure<Dim>::failParticle(std::size_t A, BondState<Dim>& state, st
         touched.push_back(static_cast<std::size_t>(fam.neighbours[b]));
     }
     touched.push_back(A);
+    ++events.failedParticles;
+    if (events.firstFailed < 0 || static_cast<std::int64_t>(A) < events.firstFailed) events.firstFailed = static_cast<std::int64_t>(A);
 }
 
 template <int Dim>
-void MaterialFailure<Dim>::settle(std::vector<std::size_t> queue, BondState<Dim>& state, PeridynamicModel<Dim>& model)
+void MaterialFailure<Dim>::settle(std::vector<std::size_t> queue, const std::vector<Vec>& x, BondState<Dim>& state,
+                                  PeridynamicModel<Dim>& model, Events& events)
 {
-    // Serial and in a fixed order: the same bonds break for any number of threads.
+    // Serial and in a fixed order: the same bonds break for any number of threads. Every particle
+    // rebuilt is collected, and their force states are recomputed at the end of each round; a
+    // rebuilt particle that then inverts fails, and the next round rebuilds its neighbours.
     std::fill(queued_.begin(), queued_.end(), 0);
+    auto dedupe = [&](const std::vector<std::size_t>& in) {
+        std::vector<std::size_t> out;
+        for (const std::size_t B : in)
+            if (!queued_[B]) {
+                queued_[B] = 1;
+                out.push_back(B);
+            }
+        for (const std::size_t B : out) queued_[B] = 0;
+        return out;
+    };
+    queue = dedupe(queue);
     while (!queue.empty()) {
-        std::vector<std::size_t> next;
-        for (const std::size_t A : queue) queued_[A] = 0;
-        for (const std::size_t A : queue) {
-            if (model.rebuildReference(A, state.intact)) continue;
-            if (!particleFailure_) {
-                std::ostringstream os;
-                os << "particle " << A << " at (" << model.referencePositions()[A].transpose()
-                   << ") has too few intact bonds left (K_xi singular, section 2.3): turn particleFailure on in "
-                      "constant/peridynamicProperties";
-                throw Error(os.str());
+        std::vector<std::size_t> rebuilt;
+        while (!queue.empty()) {
+            std::vector<std::size_t> next;
+            for (const std::size_t A : queue) {
+                rebuilt.push_back(A);
+                if (model.rebuildReference(A, state.intact)) continue;
+                if (!particleFailure_) {
+                    std::ostringstream os;
+                    os << "particle " << A << " at (" << model.referencePositions()[A].transpose()
+                       << ") has too few intact bonds left (K_xi singular, section 2.3): turn particleFailure on in "
+                          "constant/peridynamicProperties";
+                    throw Error(os.str());
+                }
+                failParticle(A, state, next, events);
             }
-            failParticle(A, state, next);
+            queue = dedupe(next);
         }
-        queue.clear();
-        for (const std::size_t B : next)
-            if (!queued_[B]) {
-                queued_[B] = 1;
-                queue.push_back(B);
-            }
+        rebuilt = dedupe(rebuilt);
+        std::sort(rebuilt.begin(), rebuilt.end());
+        model.recomputeForceStates(x, state, rebuilt);
+        if (!model.invertedParticles().empty() && !particleFailure_) model.throwIfInverted();
+        std::vector<std::size_t> next;
+        for (const std::size_t A : model.invertedParticles()) failParticle(A, state, next, events);
+        queue = dedupe(next);
     }
-}
-
-template <int Dim>
-std::int64_t MaterialFailure<Dim>::failInvertedParticles(const std::vector<Vec>& x, BondState<Dim>& state, PeridynamicModel<Dim>& model)
-{
-    std::int64_t failed = 0;
-    // Recomputing the force states can invert a neighbour whose reference changed: repeat (each
-    // round fails at least one more particle, so this ends).
-    while (!model.invertedParticles().empty()) {
-        if (!particleFailure_) model.throwIfInverted();
-        std::vector<std::size_t> touched;
-        for (const std::size_t A : model.invertedParticles()) failParticle(A, state, touched);
-        failed += static_cast<std::int64_t>(model.invertedParticles().size());
-        std::vector<std::size_t> queue;
-        std::fill(queued_.begin(), queued_.end(), 0);
-        for (const std::size_t B : touched)
-            if (!queued_[B]) {
-                queued_[B] = 1;
-                queue.push_back(B);
-            }
-        settle(std::move(queue), state, model);
-        model.recomputeForceStates(x, state);
-    }
-    return failed;
 }
 
 template <int Dim> std::vector<double> failedParticles(const Families& fam, const BondState<Dim>& state)

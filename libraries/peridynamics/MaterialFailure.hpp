@@ -1,13 +1,15 @@
 #pragma once
-// Bond and particle failure (section 2.3), applied by the explicit solver within each step:
-//  1. after the drift, every intact bond is tested by the bond failure criterion (eq. 16-17, by
-//     name: BondFailureCriterion.hpp); a bond that breaks for either of its two particles breaks
-//     for both;
-//  2. every particle that lost a bond has its K_xi and pair data rebuilt from the intact bonds;
+// Bond and particle failure (section 2.3), applied by the explicit solver after the stress update
+// of each step (the step's increment is integrated with the reference the bonds had before):
+//  1. every intact bond is tested at the new positions by the bond failure criterion (eq. 16-17,
+//     by name: BondFailureCriterion.hpp); a bond that breaks for either of its two particles
+//     breaks for both;
+//  2. a particle with a bond of det F_xi <= 0 fails (section 2.3);
+//  3. every particle that lost a bond has its K_xi and pair data rebuilt from the intact bonds;
 //     when the K_xi of an intact bond is singular (too few intact bonds left, section 2.3) the
 //     particle fails;
-//  3. after the stress update, a particle with a bond of det F_xi <= 0 fails (section 2.3), and
-//     the force states of the step are recomputed without it.
+//  4. the rebuilt particles store their F_xi with the new reference and their force states are
+//     recomputed from their stresses (a rebuilt particle that now inverts fails in turn).
 // A failed particle loses all its bonds (both directions), so its force state is zero and no
 // neighbour pulls on it: it moves as a free body under gravity, the ground motion and the ground
 // contact. Losing its bonds can fail neighbours in turn; the cascade runs until it stops, in a
@@ -43,18 +45,25 @@ public:
     static std::optional<MaterialFailure> read(const Dictionary& peridynamicProperties, const PeridynamicProperties& properties,
                                                const PeridynamicModel<Dim>& model);
 
-    /// Step 1-2 above, at the drifted positions x; returns the number of bonds broken now.
-    std::int64_t breakBonds(const std::vector<Vec>& x, BondState<Dim>& state, PeridynamicModel<Dim>& model);
-    /// Step 3, after model.updateBonds(x, state); returns the number of particles failed now.
-    std::int64_t failInvertedParticles(const std::vector<Vec>& x, BondState<Dim>& state, PeridynamicModel<Dim>& model);
+    struct Events {
+        std::int64_t brokenBonds = 0, failedParticles = 0;
+        std::int64_t firstFailed = -1; // a particle that failed (the first in index order), or -1
+    };
+    /// Steps 1-4 above, after model.updateBonds(x, state).
+    Events apply(const std::vector<Vec>& x, BondState<Dim>& state, PeridynamicModel<Dim>& model);
+    /// Break the given bonds (indices into the families; both directions), e.g. a pre-existing
+    /// crack, with steps 3-4; the forces then belong to positions x.
+    Events breakBonds(const std::vector<std::int64_t>& bonds, const std::vector<Vec>& x, BondState<Dim>& state,
+                      PeridynamicModel<Dim>& model);
 
     bool particleFailure() const { return particleFailure_; }
     std::string describe() const;
 
 private:
-    void failParticle(std::size_t A, BondState<Dim>& state, std::vector<std::size_t>& touched) const;
-    /// Rebuild the reference of every particle in `queue` and of every particle a failure touches.
-    void settle(std::vector<std::size_t> queue, BondState<Dim>& state, PeridynamicModel<Dim>& model);
+    void failParticle(std::size_t A, BondState<Dim>& state, std::vector<std::size_t>& touched, Events& events) const;
+    /// Steps 3-4 for the particles in `queue` and for every particle a failure touches.
+    void settle(std::vector<std::size_t> queue, const std::vector<Vec>& x, BondState<Dim>& state, PeridynamicModel<Dim>& model,
+                Events& events);
 
     const Families* families_ = nullptr;
     std::unique_ptr<BondFailureCriterion> criterion_;

@@ -27,7 +27,8 @@ template <int Dim> bool PeridynamicModel<Dim>::rebuildReference(std::size_t, con
     throw Error("this peridynamic formulation does not support bond or particle failure (use formulation bondAssociated)");
 }
 
-template <int Dim> void PeridynamicModel<Dim>::recomputeForceStates(const std::vector<Vec>&, BondState<Dim>&)
+template <int Dim>
+void PeridynamicModel<Dim>::recomputeForceStates(const std::vector<Vec>&, BondState<Dim>&, const std::vector<std::size_t>&)
 {
     throw Error("this peridynamic formulation does not support bond or particle failure (use formulation bondAssociated)");
 }

@@ -63,17 +63,19 @@ public:
     virtual void useStressUpdate(const ConstitutiveModel* model) = 0;
 
     /// Failure (section 2.3), where the model supports it (the bond-associated one): after
-    /// updateBonds, the particles with a bond of det F_xi <= 0 (the kernel does not throw there
-    /// then; computeForces and forcesFromStress still do), and rebuildReference(A, intact), which
-    /// recomputes A's K_xi and pair data from the intact flags and returns false when the K_xi of
-    /// an intact bond is singular (too few intact bonds left: particle failure). recomputeForceStates
-    /// is updateBonds without the stress update (after bonds broke within the step).
+    /// updateBonds, the particles with a bond of det F_xi <= 0 (updateBonds does not throw there;
+    /// computeForces and forcesFromStress do); rebuildReference(A, intact) recomputes A's K_xi and
+    /// pair data from the intact flags and returns false when the K_xi of an intact bond is singular
+    /// (too few intact bonds left: particle failure); recomputeForceStates(x, state, particles)
+    /// then stores the F_xi of those particles at x with their new reference and recomputes their
+    /// force states from the stresses they have (no stress update; invertedParticles() then lists
+    /// those of them with an inverted bond).
     virtual bool supportsFailure() const { return false; }
     /// An Error naming the inverted particles of the last updateBonds, if there are any.
     virtual void throwIfInverted() const {}
     virtual const std::vector<std::size_t>& invertedParticles() const;
     virtual bool rebuildReference(std::size_t A, const std::vector<std::uint8_t>& intact);
-    virtual void recomputeForceStates(const std::vector<Vec>& x, BondState<Dim>& state);
+    virtual void recomputeForceStates(const std::vector<Vec>& x, BondState<Dim>& state, const std::vector<std::size_t>& particles);
 
     /// One line on the model's reference data (storage, stabilisation) for the solver's log.
     virtual std::string storageSummary() const = 0;

@@ -9,6 +9,7 @@
 #include "RestartSupport.hpp"
 
 #include "TemporaryDirectory.hpp"
+#include "constitutive/DruckerPrager.hpp"
 #include "constitutive/LinearElastic.hpp"
 #include "core/Error.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
@@ -25,11 +26,18 @@ namespace {
 
 constexpr double rho = 2500, E = 30e6, nu = 0.25;
 
-std::unique_ptr<ExplicitSolver<2>> makeSolver(const ParticleCloud& cloud, Eigen::Vector2d g = Eigen::Vector2d::Zero())
+std::unique_ptr<ExplicitSolver<2>> makeSolver(const ParticleCloud& cloud, Eigen::Vector2d g = Eigen::Vector2d::Zero(),
+                                              bool druckerPrager = false)
 {
     PeridynamicProperties p;
     p.horizon = 3 * cloud.dx;
-    return std::make_unique<ExplicitSolver<2>>(cloud, p, std::make_unique<LinearElastic>(rho, E, nu), g);
+    std::unique_ptr<ConstitutiveModel> material;
+    if (druckerPrager) // the soil of Table 2
+        material = std::make_unique<DruckerPrager>(Dictionary::parse(
+            "model DruckerPrager; rho 2500; E 30e6; nu 0.25; cohesion 5e3; frictionAngle 15; dilationAngle 0; beta 1;"));
+    else
+        material = std::make_unique<LinearElastic>(rho, E, nu);
+    return std::make_unique<ExplicitSolver<2>>(cloud, p, std::move(material), g);
 }
 
 std::unique_ptr<BondFailureCriterion> criticalStretch(double s0)
@@ -92,7 +100,8 @@ TEST(Failure, AffineStretchBreaksExactlyTheBondsBeyondTheCriticalStretch)
         MaterialFailure<2> failure(model, criticalStretch(s0), true);
         auto& s = solver->state();
         for (auto& x : s.x) x.x() *= 1 + e; // x = diag(1 + e, 1) X
-        failure.breakBonds(s.x, s.bonds, model);
+        model.updateBonds(s.x, s.bonds);
+        failure.apply(s.x, s.bonds, model);
         // Brute force: the stretch of a bond at angle theta is sqrt((1+e)^2 cos^2 + sin^2) - 1.
         const auto& fam = model.families();
         const auto& X = model.referencePositions();
@@ -154,11 +163,11 @@ namespace {
 // A 30 m x 10 m block (1200 particles: above the parallel threshold) on a fixed base, its top
 // rows pulled up at 0.3 m/s with a small critical stretch: bonds tear both before and after the
 // restart at step 80 (the test checks that it is so).
-std::unique_ptr<ExplicitSolver<2>> tornBlock(ParticleCloud& cloud)
+std::unique_ptr<ExplicitSolver<2>> tornBlock(ParticleCloud& cloud, bool druckerPrager)
 {
     const double dx = 0.5;
     cloud = test::squareLattice(60, 20, dx);
-    auto solver = makeSolver(cloud);
+    auto solver = makeSolver(cloud, Eigen::Vector2d::Zero(), druckerPrager);
     std::vector<label> base, top;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         if (cloud.positions[i].y() < dx) base.push_back(static_cast<label>(i));
@@ -185,68 +194,198 @@ SolverSettings dynamicTo(double endTime)
 
 TEST(Failure, RestartAndThreadCountDoNotChangeWhichBondsBreak)
 {
-    test::TemporaryDirectory dir;
-    dir.write("system/controlDict", "writeFormat ascii;\nwritePrecision 6;\ntimePrecision 10;\n");
-    const Case c(dir.path());
-    ParticleCloud cloud;
-    const double dt = 2e-3;
-    std::ostringstream log;
-    const int saved = omp_get_max_threads();
-    omp_set_num_threads(1);
-    auto straight = tornBlock(cloud);
-    straight->initialiseAccelerations(Eigen::Vector2d::Zero());
-    straight->run(dynamicTo(160 * dt), dt, nullptr, log);
-    omp_set_num_threads(2);
-    auto first = tornBlock(cloud);
-    first->initialiseAccelerations(Eigen::Vector2d::Zero());
-    first->run(dynamicTo(80 * dt), dt, &c, log);
-    const auto brokenAtRestart = brokenBonds(first->state().bonds);
-    auto resumed = tornBlock(cloud);
-    resumed->readRestart(c.timePath(timeName(80 * dt, 10)) / "restart");
-    resumed->run(dynamicTo(160 * dt), dt, nullptr, log);
-    omp_set_num_threads(saved);
-    std::cout << "broken bonds: " << brokenAtRestart << " at the restart, " << brokenBonds(straight->state().bonds)
-              << " at the end\n";
-    // Bonds break before and after the restart, so both the rebuilt reference and the later
-    // breaking are exercised.
-    ASSERT_GT(brokenAtRestart, 0);
-    ASSERT_GT(brokenBonds(straight->state().bonds), brokenAtRestart);
-    test::expectSameBits(straight->state(), resumed->state());
-    EXPECT_EQ(straight->state().bonds.intact, resumed->state().bonds.intact);
-    EXPECT_TRUE(std::filesystem::exists(c.timePath(timeName(80 * dt, 10)) / "failed"));
+    for (const bool druckerPrager : {false, true}) { // linear elastic, and the tutorials' soil
+        SCOPED_TRACE(druckerPrager ? "Drucker-Prager" : "linear elastic");
+        test::TemporaryDirectory dir;
+        dir.write("system/controlDict", "writeFormat ascii;\nwritePrecision 6;\ntimePrecision 10;\n");
+        const Case c(dir.path());
+        ParticleCloud cloud;
+        const double dt = 2e-3;
+        std::ostringstream log;
+        const int saved = omp_get_max_threads();
+        omp_set_num_threads(1);
+        auto straight = tornBlock(cloud, druckerPrager);
+        straight->initialiseAccelerations(Eigen::Vector2d::Zero());
+        straight->run(dynamicTo(160 * dt), dt, nullptr, log);
+        omp_set_num_threads(2);
+        auto first = tornBlock(cloud, druckerPrager);
+        first->initialiseAccelerations(Eigen::Vector2d::Zero());
+        first->run(dynamicTo(80 * dt), dt, &c, log);
+        const auto brokenAtRestart = brokenBonds(first->state().bonds);
+        auto resumed = tornBlock(cloud, druckerPrager);
+        resumed->readRestart(c.timePath(timeName(80 * dt, 10)) / "restart");
+        resumed->run(dynamicTo(160 * dt), dt, nullptr, log);
+        omp_set_num_threads(saved);
+        std::cout << "broken bonds: " << brokenAtRestart << " at the restart, " << brokenBonds(straight->state().bonds)
+                  << " at the end\n";
+        // Bonds break before and after the restart, so both the rebuilt reference and the later
+        // breaking are exercised.
+        ASSERT_GT(brokenAtRestart, 0);
+        ASSERT_GT(brokenBonds(straight->state().bonds), brokenAtRestart);
+        test::expectSameBits(straight->state(), resumed->state()); // internal variables too (no NaN: broken bonds are not updated)
+        EXPECT_EQ(straight->state().bonds.intact, resumed->state().bonds.intact);
+        EXPECT_TRUE(std::filesystem::exists(c.timePath(timeName(80 * dt, 10)) / "failed"));
+    }
 }
+
+namespace {
+// A 10 x 10 lattice at a random non-affine configuration, its stresses updated once from rest.
+struct Perturbed {
+    ParticleCloud cloud = test::squareLattice(10, 10, 0.5);
+    std::unique_ptr<ExplicitSolver<2>> solver = makeSolver(cloud);
+    Perturbed()
+    {
+        auto& s = solver->state();
+        std::uint64_t seed = 7;
+        for (auto& x : s.x)
+            for (int d = 0; d < 2; ++d) {
+                seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+                x[d] += 5e-4 * (static_cast<double>(seed >> 11) / 9007199254740992.0 - 0.5);
+            }
+        solver->model().updateBonds(s.x, s.bonds);
+    }
+};
+
+std::vector<std::int64_t> bondsOf(const Families& fam, std::size_t A, const std::function<bool(const Eigen::Vector2d&)>& pick,
+                                  const std::vector<Eigen::Vector2d>& X)
+{
+    std::vector<std::int64_t> out;
+    for (std::int64_t b = fam.offsets[A]; b < fam.offsets[A + 1]; ++b)
+        if (pick(X[fam.neighbours[b]] - X[A])) out.push_back(b);
+    return out;
+}
+} // namespace
 
 TEST(Failure, BreakingABondWithoutMotionChangesNoStress)
 {
     // Rebuilding a particle's reference changes its F_xi under a non-affine deformation; that change
     // is not a strain increment (nothing moved), so no stress may change because of it.
-    const double dx = 0.5;
-    const auto cloud = test::squareLattice(10, 10, dx);
-    auto solver = makeSolver(cloud);
-    auto& model = solver->model();
-    auto& s = solver->state();
-    std::uint64_t seed = 7;
-    for (auto& x : s.x)
-        for (int d = 0; d < 2; ++d) {
-            seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
-            x[d] += 1e-3 * dx * (static_cast<double>(seed >> 11) / 9007199254740992.0 - 0.5);
-        }
-    model.updateBonds(s.x, s.bonds);
+    Perturbed p;
+    auto& model = p.solver->model();
+    auto& s = p.solver->state();
     const auto before = s.bonds.stress;
+    MaterialFailure<2> failure(model, nullptr, true);
     const std::size_t A = 55; // an interior particle
-    const auto& fam = model.families();
-    const std::int64_t b = fam.offsets[A];
-    s.bonds.intact[b] = 0;
-    s.bonds.intact[fam.reverse[b]] = 0;
-    ASSERT_TRUE(model.rebuildReference(A, s.bonds.intact));
-    ASSERT_TRUE(model.rebuildReference(static_cast<std::size_t>(fam.neighbours[b]), s.bonds.intact));
-    model.updateBonds(s.x, s.bonds);
-    for (std::size_t k = 0; k < s.bonds.nBonds; ++k) {
-        if (!s.bonds.intact[k]) continue;
-        for (int c = 0; c < 6; ++c) ASSERT_EQ(s.bonds.stress[c * s.bonds.stride + k], before[c * s.bonds.stride + k]) << "bond " << k;
+    failure.breakBonds({model.families().offsets[A]}, s.x, s.bonds, model);
+    for (int repeat = 0; repeat < 2; ++repeat) { // a further step without motion changes nothing either
+        model.updateBonds(s.x, s.bonds);
+        for (std::size_t k = 0; k < s.bonds.nBonds; ++k) {
+            if (!s.bonds.intact[k]) continue;
+            for (int c = 0; c < 6; ++c)
+                ASSERT_EQ(s.bonds.stress[c * s.bonds.stride + k], before[c * s.bonds.stride + k]) << "bond " << k;
+        }
     }
-    // The new F_xi are stored: a further step without motion changes nothing either.
+}
+
+TEST(Failure, ParticleWithCollinearBondsLeftFailsAndItsNeighboursAreRebuilt)
+{
+    // Section 2.3: K_xi of the bonds left singular (all along x) -> the particle fails. Its
+    // neighbours then hold exactly the reference of a model built with those bonds absent.
+    Perturbed p;
+    auto& model = p.solver->model();
+    auto& s = p.solver->state();
+    const auto& X = model.referencePositions();
+    const std::size_t A = 55;
+    const auto offAxis = bondsOf(model.families(), A, [](const Eigen::Vector2d& xi) { return std::abs(xi.y()) > 1e-9; }, X);
+    {
+        auto copy = s.bonds;
+        MaterialFailure<2> strict(model, nullptr, false);
+        EXPECT_THROW(strict.breakBonds(offAxis, s.x, copy, model), Error);
+    }
+    Perturbed q; // the same configuration, a fresh model
+    auto& qs = q.solver->state();
+    MaterialFailure<2> failure(q.solver->model(), nullptr, true);
+    const auto events = failure.breakBonds(offAxis, qs.x, qs.bonds, q.solver->model());
+    EXPECT_EQ(events.failedParticles, 1);
+    EXPECT_EQ(events.firstFailed, 55);
+    const auto failed = failedParticles(q.solver->model().families(), qs.bonds);
+    for (std::size_t i = 0; i < failed.size(); ++i) EXPECT_EQ(failed[i], i == A ? 1.0 : 0.0) << i;
+    // Independent reference: a fresh model whose every rebuilt particle gets the final flags.
+    Perturbed r;
+    auto& rs = r.solver->state();
+    rs.bonds.intact = qs.bonds.intact;
+    std::vector<std::size_t> all(r.cloud.size());
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        all[i] = i;
+        ASSERT_TRUE(i == A || r.solver->model().rebuildReference(i, rs.bonds.intact));
+    }
+    r.solver->model().recomputeForceStates(rs.x, rs.bonds, all);
+    for (std::size_t i = 0; i < all.size(); ++i)
+        EXPECT_LT((q.solver->model().forceDensity(i) - r.solver->model().forceDensity(i)).norm(),
+                  1e-12 * (1 + r.solver->model().forceDensity(i).norm()))
+            << "particle " << i;
+}
+
+TEST(Failure, RebuildingAParticleLeavesTheParticlesThatShareItsBlockAlone)
+{
+    // Particles with the same neighbourhood share one pair block; the first of them owns it. A
+    // rebuilt owner must get its own block: every other particle keeps its forces to the bit.
+    Perturbed p, untouched;
+    auto& model = p.solver->model();
+    auto& s = p.solver->state();
+    const auto& fam = model.families();
+    std::size_t owner = 0;
+    while (fam.familySize(owner) < fam.maxFamilySize()) ++owner; // the first interior particle
+    MaterialFailure<2> failure(model, nullptr, true);
+    const std::int64_t b = fam.offsets[owner];
+    const std::size_t other = static_cast<std::size_t>(fam.neighbours[b]);
+    failure.breakBonds({b}, s.x, s.bonds, model);
     model.updateBonds(s.x, s.bonds);
-    for (std::size_t k = 0; k < s.bonds.nBonds; ++k)
-        if (s.bonds.intact[k]) ASSERT_EQ(s.bonds.stress[k], before[k]) << "bond " << k;
+    untouched.solver->model().updateBonds(untouched.solver->state().x, untouched.solver->state().bonds);
+    // Only particles whose forces involve the broken bond's two ends may change: those within a
+    // horizon of either.
+    const auto& X = model.referencePositions();
+    const double delta = 1.5 + 1e-9;
+    int compared = 0;
+    for (std::size_t i = 0; i < X.size(); ++i) {
+        if ((X[i] - X[owner]).norm() <= delta || (X[i] - X[other]).norm() <= delta) continue;
+        ASSERT_EQ(model.forceDensity(i), untouched.solver->model().forceDensity(i)) << "particle " << i;
+        ++compared;
+    }
+    EXPECT_GT(compared, 50);
+}
+
+TEST(Failure, BondsBrokenInAStepKeepTheStepsStrainIncrement)
+{
+    // Uniform extension along x at a constant rate, applied as velocities: every F_xi equals the
+    // same affine gradient whichever bonds are intact (the patch test), so the stresses of a
+    // block whose x-aligned bonds break in the course of the run must equal those of a block
+    // built with those bonds already broken. A step whose increment a rebuilt particle skipped
+    // would leave its stress one increment behind.
+    const auto cloud = test::squareLattice(12, 12, 0.5);
+    const double rate = 0.5, dt = 1e-3; // 1/s
+    auto prescribe = [&](ExplicitSolver<2>& solver) {
+        const auto& X = solver.model().referencePositions();
+        for (std::size_t i = 0; i < X.size(); ++i)
+            solver.boundaryConditions.addVelocity({static_cast<label>(i)}, Eigen::Vector2d(rate * X[i].x(), 0));
+        solver.state().v = std::vector<Eigen::Vector2d>(X.size());
+        for (std::size_t i = 0; i < X.size(); ++i) solver.state().v[i] = Eigen::Vector2d(rate * X[i].x(), 0);
+    };
+    auto breaking = makeSolver(cloud);
+    prescribe(*breaking);
+    breaking->failure = MaterialFailure<2>(breaking->model(), criticalStretch(0.0105), true);
+    breaking->initialiseAccelerations(Eigen::Vector2d::Zero());
+    for (int k = 0; k < 30; ++k) breaking->step(dt, 0.0, Eigen::Vector2d::Zero()); // stretch 0.015 along x at the end
+    const auto& intact = breaking->state().bonds.intact;
+    std::vector<std::int64_t> broken;
+    for (std::size_t b = 0; b < intact.size(); ++b)
+        if (!intact[b]) broken.push_back(static_cast<std::int64_t>(b));
+    ASSERT_GT(broken.size(), 0u);
+
+    auto prebroken = makeSolver(cloud);
+    prescribe(*prebroken);
+    MaterialFailure<2> failure(prebroken->model(), nullptr, true);
+    failure.breakBonds(broken, prebroken->state().x, prebroken->state().bonds, prebroken->model());
+    prebroken->initialiseAccelerations(Eigen::Vector2d::Zero());
+    for (int k = 0; k < 30; ++k) prebroken->step(dt, 0.0, Eigen::Vector2d::Zero());
+    ASSERT_EQ(prebroken->state().bonds.intact, intact);
+    double worst = 0, scale = 0;
+    for (std::size_t b = 0; b < intact.size(); ++b) {
+        if (!intact[b]) continue;
+        const double a = breaking->state().bonds.stressTensor(b)(0, 0), c = prebroken->state().bonds.stressTensor(b)(0, 0);
+        worst = std::max(worst, std::abs(a - c));
+        scale = std::max(scale, std::abs(c));
+    }
+    std::cout << broken.size() / 2 << " bonds broken; largest difference in sigma_xx " << worst << " Pa of " << scale << " Pa\n";
+    EXPECT_LT(worst, 1e-9 * scale); // the patch test holds to ~1e-12 relative; one step's increment is 1/30 of the stress
 }
