@@ -54,6 +54,7 @@ TEST(ParticlePicture, DataAtCurrentPositionsAndAFigure)
         ++i;
     }
     EXPECT_EQ(i, cloud.size());
-    if (std::system("command -v gnuplot > /dev/null 2>&1") == 0)
+    if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
         EXPECT_GT(std::filesystem::file_size(c.postProcessing("plotParticles") / "D_x_2.png"), 1000u) << log.str();
+    }
 }
