@@ -46,7 +46,7 @@ std::unique_ptr<BondFailureCriterion> criticalStretch(double s0)
     return BondFailureRegistry::create("criticalStretch", d.where(), "criterion", d, BondFailureContext{});
 }
 
-std::int64_t brokenBonds(const BondState<2>& s)
+template <int Dim> std::int64_t brokenBonds(const BondState<Dim>& s)
 {
     std::int64_t n = 0;
     for (auto f : s.intact) n += !f;
@@ -388,4 +388,31 @@ TEST(Failure, BondsBrokenInAStepKeepTheStepsStrainIncrement)
     }
     std::cout << broken.size() / 2 << " bonds broken; largest difference in sigma_xx " << worst << " Pa of " << scale << " Pa\n";
     EXPECT_LT(worst, 1e-9 * scale); // the patch test holds to ~1e-12 relative; one step's increment is 1/30 of the stress
+}
+
+TEST(Failure, ThreeDimensionalBlockStretchedApartFallsFreely)
+{
+    // The 3D code path: eq. 17's 3D form gives s0, an isotropic stretch beyond it breaks every
+    // bond, every particle fails (K_xi singular) and accelerates at g to the bit.
+    const double dx = 0.5;
+    const auto cloud = test::squareLattice(5, 5, dx, 5);
+    PeridynamicProperties p;
+    p.horizon = 3 * dx;
+    const Eigen::Vector3d g(0, 0, -9.81);
+    ExplicitSolver<3> solver(cloud, p, std::make_unique<LinearElastic>(rho, E, nu), g);
+    const double Gc = 50;
+    const double s0 = criticalStretchFromEnergyReleaseRate(Gc, E, nu, p.horizon, 3, false);
+    EXPECT_NEAR(s0, std::sqrt(5 * Gc / (9 * (E / (3 * (1 - 2 * nu))) * p.horizon)), 1e-15);
+    const auto d = Dictionary::parse("type criticalStretch; energyReleaseRate 50;");
+    const BondFailureContext context{3, p.horizon, E, nu};
+    solver.failure = MaterialFailure<3>(solver.model(), BondFailureRegistry::create("criticalStretch", d.where(), "criterion", d, context),
+                                        true);
+    auto& s = solver.state();
+    for (auto& x : s.x) x *= 1 + 2 * s0;
+    solver.initialiseAccelerations(g);
+    solver.step(1e-3, 0.0, g);
+    EXPECT_EQ(brokenBonds(s.bonds), static_cast<std::int64_t>(s.bonds.nBonds));
+    for (double f : failedParticles(solver.model().families(), s.bonds)) EXPECT_EQ(f, 1.0);
+    solver.step(1e-3, 0.0, g);
+    for (const auto& a : s.a) ASSERT_EQ(a, g);
 }
