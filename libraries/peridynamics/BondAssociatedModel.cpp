@@ -3,7 +3,6 @@
 #include "constitutive/HughesWinget.hpp"
 #include "core/Error.hpp"
 #include "peridynamics/InfluenceFunction.hpp"
-#include "peridynamics/ReferenceBonds.hpp"
 
 #include <Eigen/Dense>
 #include <omp.h>
@@ -41,15 +40,8 @@ inline Eigen::Matrix<double, Dim, Dim> firstPiolaKirchhoff(const Eigen::Matrix3d
 template <int Dim>
 BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const PeridynamicProperties& properties,
                                               const ConstitutiveModel& material)
-    : material_(material), stressUpdate_(&material), properties_(properties)
+    : CorrespondenceModelBase<Dim>(cloud, properties, material, "BondAssociatedModel")
 {
-    auto reference = ReferenceBonds<Dim>::build(cloud, properties, "BondAssociatedModel");
-    X_ = std::move(reference.X);
-    volume_ = std::move(reference.volume);
-    families_ = std::move(reference.families);
-    bondVolume_ = std::move(reference.bondVolume);
-    influence_ = std::move(reference.influence);
-    maxFamily_ = families_.maxFamilySize();
     const std::size_t n = X_.size();
     const std::size_t nb = families_.nBonds();
     const double dx = cloud.dx > 0 ? cloud.dx : properties.horizon / properties.horizonFactor;
@@ -275,22 +267,6 @@ template <int Dim> void BondAssociatedModel<Dim>::transposeBlock(int n, const do
             for (int k = 0; k < n; ++k) gT[(k * Dim + j) * nPad + k2] = g[(k2 * Dim + j) * nPad + k];
 }
 
-template <int Dim> BondState<Dim> BondAssociatedModel<Dim>::initialState() const
-{
-    BondState<Dim> s;
-    const std::size_t nb = nBonds();
-    s.nInternal = material_.nInternalVariables();
-    s.nBonds = nb;
-    s.stride = nb + lanes; // room for a full vector of lanes past the last bond
-    s.stress.assign(6 * s.stride, 0.0);
-    s.internal.assign(static_cast<std::size_t>(s.nInternal) * nb, 0.0);
-    for (std::size_t b = 0; b < nb; ++b) material_.initialiseInternalVariables(s.internal.data() + b * s.nInternal);
-    s.F.assign(Dim * Dim * s.stride, 0.0);
-    for (std::size_t b = 0; b < s.stride; ++b) s.setDeformationGradient(b, Mat::Identity());
-    s.intact.assign(nb, 1);
-    return s;
-}
-
 template <int Dim>
 void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<Vec>& x, BondState<Dim>& state,
                                                bool update, double* scratch, bool& inverted) const
@@ -507,13 +483,6 @@ template <int Dim> auto BondAssociatedModel<Dim>::forceDensity(std::size_t A) co
     return sum;
 }
 
-template <int Dim> void BondAssociatedModel<Dim>::gatherForces(std::vector<Vec>& f) const
-{
-    const std::int64_t n = static_cast<std::int64_t>(nParticles());
-#pragma omp parallel for schedule(dynamic, 256) if (n >= parallelThreshold)
-    for (std::int64_t A = 0; A < n; ++A) f[A] = forceDensity(A);
-}
-
 template <int Dim> std::size_t BondAssociatedModel<Dim>::scratchSize() const
 {
     return static_cast<std::size_t>(Dim * maxFamily_ + Dim * Dim * padded(maxFamily_) +
@@ -584,7 +553,6 @@ void BondAssociatedModel<Dim>::computeForces(const std::vector<Vec>& x, BondStat
 {
     runKernel(x, state, true);
     throwIfInverted();
-    if (f.size() != x.size()) f.resize(x.size());
     gatherForces(f);
 }
 
@@ -593,7 +561,6 @@ void BondAssociatedModel<Dim>::forcesFromStress(const std::vector<Vec>& x, BondS
 {
     runKernel(x, state, false);
     throwIfInverted();
-    if (f.size() != x.size()) f.resize(x.size());
     gatherForces(f);
 }
 
@@ -609,19 +576,6 @@ template <int Dim> std::vector<SymmTensor> BondAssociatedModel<Dim>::averageStre
         }
         if (count > 0)
             for (auto& c : out[A].component) c /= count;
-    }
-    return out;
-}
-
-template <int Dim> std::vector<double> BondAssociatedModel<Dim>::damage(const BondState<Dim>& state) const
-{
-    std::vector<double> out(nParticles(), 0.0);
-    for (std::size_t A = 0; A < nParticles(); ++A) {
-        const int n = families_.familySize(A);
-        if (n == 0) continue;
-        int intact = 0;
-        for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b) intact += state.intact[b];
-        out[A] = 1.0 - static_cast<double>(intact) / n;
     }
     return out;
 }

@@ -29,7 +29,7 @@
 #include "constitutive/ConstitutiveModel.hpp"
 #include "particles/ParticleCloud.hpp"
 #include "peridynamics/Families.hpp"
-#include "peridynamics/PeridynamicModel.hpp"
+#include "peridynamics/CorrespondenceModelBase.hpp"
 #include "peridynamics/PeridynamicProperties.hpp"
 
 #include <Eigen/Core>
@@ -39,20 +39,16 @@
 
 namespace periSlide {
 
-template <int Dim> class BondAssociatedModel final : public PeridynamicModel<Dim> {
+template <int Dim> class BondAssociatedModel final : public CorrespondenceModelBase<Dim> {
 public:
     using Vec = Eigen::Matrix<double, Dim, 1>;
     using Mat = Eigen::Matrix<double, Dim, Dim>;
+    using Base = CorrespondenceModelBase<Dim>;
+    using Base::nParticles, Base::nBonds;
 
     BondAssociatedModel(const ParticleCloud& cloud, const PeridynamicProperties& properties,
                         const ConstitutiveModel& material);
 
-    std::size_t nParticles() const override { return X_.size(); }
-    std::size_t nBonds() const override { return families_.nBonds(); }
-    const Families& families() const override { return families_; }
-    const std::vector<Vec>& referencePositions() const override { return X_; }
-    const std::vector<double>& volumes() const override { return volume_; }
-    const ConstitutiveModel& material() const override { return material_; }
     bool pairsPrecomputed() const override { return precomputed_; }
     /// Bytes of the precomputed pair blocks (0 when computed on the fly).
     std::size_t pairBytes() const override { return 2 * pairBlocks_.size() * sizeof(double); }
@@ -60,10 +56,7 @@ public:
     /// Distinct neighbourhood configurations (pair blocks) after sharing identical ones.
     std::size_t nUniqueBlocks() const override { return nUniqueBlocks_; }
     std::string storageSummary() const override;
-    void useStressUpdate(const ConstitutiveModel* model) override { stressUpdate_ = model ? model : &material_; }
 
-    /// A fresh bond state: zero stress, initial internal variables, F = I, all bonds intact.
-    BondState<Dim> initialState() const override;
 
 
     /// One step: new F_xi from x, stress update from state.F (eq. 37-46), force states and the
@@ -79,9 +72,8 @@ public:
     /// updating them (start-up, restart).
     void forcesFromStress(const std::vector<Vec>& x, BondState<Dim>& state, std::vector<Vec>& f) override;
 
-    /// Per-particle averages over intact bonds: Cauchy stress, and the damage 1 - intact/initial.
+    /// Per-particle average over intact bonds of the Cauchy stress.
     std::vector<SymmTensor> averageStress(const BondState<Dim>& state) const override;
-    std::vector<double> damage(const BondState<Dim>& state) const override;
 
     /// The share alpha_xi = V_xi / sum V of a bond in its particle's stored energy.
     double energyShare(std::size_t bond) const override { return alpha_[bond]; }
@@ -100,6 +92,8 @@ public:
     double biasedWeight(double L, const Vec& u, double L2, const Vec& u2) const;
 
 private:
+    using Base::material_, Base::stressUpdate_, Base::properties_, Base::X_, Base::volume_, Base::families_, Base::bondVolume_,
+        Base::influence_, Base::maxFamily_, Base::gatherForces;
     static constexpr int lanes = 8; // bonds updated together in the F_xi kernel
     static int padded(int n) { return (n + lanes - 1) / lanes * lanes; }
     void computeShapeTensors(std::size_t A, const std::vector<std::uint8_t>& intact);
@@ -107,7 +101,6 @@ private:
     static void transposeBlock(int n, const double* g, double* gT);
     void bondForceStates(std::size_t A, const std::vector<Vec>& x, BondState<Dim>& state, bool update, double* scratch,
                          bool& inverted) const;
-    void gatherForces(std::vector<Vec>& f) const;
     void planeStrainLanes(std::int64_t b0, int count, const double (*acc)[lanes], BondState<Dim>& state, double* ap,
                           int nPad, bool& inverted) const;
     // Computes F_xi (and with `update` the stresses) and the force states; collects the particles
@@ -115,14 +108,6 @@ private:
     void runKernel(const std::vector<Vec>& x, BondState<Dim>& state, bool update);
     std::size_t scratchSize() const;
 
-    const ConstitutiveModel& material_;
-    const ConstitutiveModel* stressUpdate_; // material_, or its elastic part in an elasticOnly stage
-    PeridynamicProperties properties_;
-    std::vector<Vec> X_;
-    std::vector<double> volume_;
-    Families families_;
-    std::vector<double> bondVolume_;      // V_B times the partial-volume factor, per bond
-    std::vector<double> influence_;       // omega(|xi|) per bond
     std::vector<Mat> Kinv_;               // per bond
     std::vector<Vec> m_;                  // force-state vector per bond (eq. 10 form)
     std::vector<double> alpha_;           // energy share of each bond, V_B / sum V (variational form)
@@ -137,7 +122,6 @@ private:
     std::vector<std::uint8_t> invertedFlag_;   // per particle, written by the thread that updates it
     std::vector<std::size_t> invertedParticles_;
     bool precomputed_ = true;
-    int maxFamily_ = 0;
     mutable std::vector<Vec> t_;          // force state per bond (time-loop work array)
     std::vector<std::vector<double>> scratch_; // per thread
 };

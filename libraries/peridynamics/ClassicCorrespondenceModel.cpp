@@ -4,7 +4,6 @@
 #include "core/Error.hpp"
 #include "peridynamics/BondAssociatedModel.hpp"
 #include "peridynamics/InfluenceFunction.hpp"
-#include "peridynamics/ReferenceBonds.hpp"
 
 #include <Eigen/Dense>
 #include <omp.h>
@@ -18,15 +17,8 @@ namespace periSlide {
 template <int Dim>
 ClassicCorrespondenceModel<Dim>::ClassicCorrespondenceModel(const ParticleCloud& cloud, const PeridynamicProperties& properties,
                                                             const ConstitutiveModel& material)
-    : material_(material), stressUpdate_(&material), properties_(properties)
+    : CorrespondenceModelBase<Dim>(cloud, properties, material, "ClassicCorrespondenceModel")
 {
-    auto reference = ReferenceBonds<Dim>::build(cloud, properties, "ClassicCorrespondenceModel");
-    X_ = std::move(reference.X);
-    volume_ = std::move(reference.volume);
-    families_ = std::move(reference.families);
-    bondVolume_ = std::move(reference.bondVolume);
-    influence_ = std::move(reference.influence);
-    maxFamily_ = families_.maxFamilySize();
     const std::size_t nb = families_.nBonds();
     const InfluenceFunction omega = InfluenceFunction::byName(properties.influenceFunction, properties.horizon);
     share_.resize(nb);
@@ -43,22 +35,6 @@ ClassicCorrespondenceModel<Dim>::ClassicCorrespondenceModel(const ParticleCloud&
                              : 12 * (material.bulkModulus() + material.shearModulus() / 3) / (pi * std::pow(delta, 3));
     stabilisation_ = CorrespondenceStabilisationRegistry<Dim>::New(properties.stabilisation, properties.stabilisationCoefficient);
     t_.assign(nb, Vec::Zero());
-}
-
-template <int Dim> BondState<Dim> ClassicCorrespondenceModel<Dim>::initialState() const
-{
-    BondState<Dim> s;
-    const std::size_t nb = nBonds();
-    s.nInternal = material_.nInternalVariables();
-    s.nBonds = nb;
-    s.stride = nb + 8;
-    s.stress.assign(6 * s.stride, 0.0);
-    s.internal.assign(static_cast<std::size_t>(s.nInternal) * nb, 0.0);
-    for (std::size_t b = 0; b < nb; ++b) material_.initialiseInternalVariables(s.internal.data() + b * s.nInternal);
-    s.F.assign(Dim * Dim * s.stride, 0.0);
-    for (std::size_t b = 0; b < s.stride; ++b) s.setDeformationGradient(b, Mat::Identity());
-    s.intact.assign(nb, 1);
-    return s;
 }
 
 template <int Dim>
@@ -154,14 +130,6 @@ template <int Dim> auto ClassicCorrespondenceModel<Dim>::forceDensity(std::size_
     return sum;
 }
 
-template <int Dim> void ClassicCorrespondenceModel<Dim>::gatherForces(std::vector<Vec>& f) const
-{
-    const std::int64_t n = static_cast<std::int64_t>(nParticles());
-    if (f.size() != static_cast<std::size_t>(n)) f.resize(n);
-#pragma omp parallel for schedule(dynamic, 256) if (n >= parallelThreshold)
-    for (std::int64_t A = 0; A < n; ++A) f[A] = forceDensity(A);
-}
-
 template <int Dim>
 void ClassicCorrespondenceModel<Dim>::computeForces(const std::vector<Vec>& x, BondState<Dim>& state, std::vector<Vec>& f)
 {
@@ -190,17 +158,6 @@ template <int Dim> std::vector<SymmTensor> ClassicCorrespondenceModel<Dim>::aver
     std::vector<SymmTensor> out(nParticles());
     for (std::size_t A = 0; A < nParticles(); ++A)
         for (int c = 0; c < 6; ++c) out[A].component[c] = state.stress[c * state.stride + families_.offsets[A]];
-    return out;
-}
-
-template <int Dim> std::vector<double> ClassicCorrespondenceModel<Dim>::damage(const BondState<Dim>& state) const
-{
-    std::vector<double> out(nParticles(), 0.0);
-    for (std::size_t A = 0; A < nParticles(); ++A) {
-        int intact = 0;
-        for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b) intact += state.intact[b];
-        out[A] = 1.0 - static_cast<double>(intact) / families_.familySize(A);
-    }
     return out;
 }
 

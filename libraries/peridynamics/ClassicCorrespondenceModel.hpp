@@ -17,41 +17,34 @@
 
 #include "peridynamics/CorrespondenceStabilisation.hpp"
 #include "peridynamics/ParticleDeformationGradient.hpp"
-#include "peridynamics/PeridynamicModel.hpp"
+#include "peridynamics/CorrespondenceModelBase.hpp"
 
 #include <memory>
 #include <optional>
 
 namespace periSlide {
 
-template <int Dim> class ClassicCorrespondenceModel final : public PeridynamicModel<Dim> {
+template <int Dim> class ClassicCorrespondenceModel final : public CorrespondenceModelBase<Dim> {
 public:
     using Vec = Eigen::Matrix<double, Dim, 1>;
     using Mat = Eigen::Matrix<double, Dim, Dim>;
+    using Base = CorrespondenceModelBase<Dim>;
+    using Base::nParticles, Base::nBonds;
 
     ClassicCorrespondenceModel(const ParticleCloud& cloud, const PeridynamicProperties& properties,
                                const ConstitutiveModel& material);
     ClassicCorrespondenceModel(const ClassicCorrespondenceModel&) = delete; // gradient_ refers to families_
     ClassicCorrespondenceModel& operator=(const ClassicCorrespondenceModel&) = delete;
 
-    std::size_t nParticles() const override { return X_.size(); }
-    std::size_t nBonds() const override { return families_.nBonds(); }
-    const Families& families() const override { return families_; }
-    const std::vector<Vec>& referencePositions() const override { return X_; }
-    const std::vector<double>& volumes() const override { return volume_; }
-    const ConstitutiveModel& material() const override { return material_; }
 
-    BondState<Dim> initialState() const override;
     void computeForces(const std::vector<Vec>& x, BondState<Dim>& state, std::vector<Vec>& f) override;
     void updateBonds(const std::vector<Vec>& x, BondState<Dim>& state) override { runKernel(x, state, true); }
     Vec forceDensity(std::size_t A) const override;
     void forcesFromStress(const std::vector<Vec>& x, BondState<Dim>& state, std::vector<Vec>& f) override;
 
     std::vector<SymmTensor> averageStress(const BondState<Dim>& state) const override;
-    std::vector<double> damage(const BondState<Dim>& state) const override;
     double energyShare(std::size_t bond) const override { return share_[bond]; }
     std::string storageSummary() const override;
-    void useStressUpdate(const ConstitutiveModel* model) override { stressUpdate_ = model ? model : &material_; }
 
     /// F_A of every particle at x (eq. 5-6).
     void deformationGradients(const std::vector<Vec>& x, std::vector<Mat>& F) const { gradient_->compute(x, F); }
@@ -60,25 +53,17 @@ public:
     const CorrespondenceStabilisation<Dim>& stabilisation() const { return *stabilisation_; }
 
 private:
+    using Base::material_, Base::stressUpdate_, Base::properties_, Base::X_, Base::volume_, Base::families_, Base::bondVolume_,
+        Base::influence_, Base::maxFamily_, Base::gatherForces;
     void runKernel(const std::vector<Vec>& x, BondState<Dim>& state, bool update);
-    void gatherForces(std::vector<Vec>& f) const;
     FamilyView<Dim> familyView(std::size_t A, const std::vector<Vec>& x, const Mat& F, std::vector<Vec>& xi,
                                std::vector<Vec>& Y) const;
 
-    const ConstitutiveModel& material_;
-    const ConstitutiveModel* stressUpdate_; // material_, or its elastic part in an elasticOnly stage
-    PeridynamicProperties properties_;
-    std::vector<Vec> X_;
-    std::vector<double> volume_;
-    Families families_;
-    std::vector<double> bondVolume_; // V_B times the partial-volume factor, per bond
-    std::vector<double> influence_;  // omega(|xi|) per bond
     std::vector<double> share_;      // 1 / family size, per bond
     double micromodulus_ = 0;        // FamilyView::micromodulus
     std::optional<ParticleDeformationGradient<Dim>> gradient_;
     std::unique_ptr<CorrespondenceStabilisation<Dim>> stabilisation_;
     std::vector<Vec> t_; // force state per bond (time-loop work array)
-    int maxFamily_ = 0;
     std::vector<std::vector<Vec>> scratch_; // per thread: xi and Y of one family
 };
 

@@ -1,0 +1,59 @@
+#include "peridynamics/CorrespondenceModelBase.hpp"
+
+namespace periSlide {
+
+template <int Dim>
+CorrespondenceModelBase<Dim>::CorrespondenceModelBase(const ParticleCloud& cloud, const PeridynamicProperties& properties,
+                                                      const ConstitutiveModel& material, const std::string& model)
+    : material_(material), stressUpdate_(&material), properties_(properties)
+{
+    auto reference = ReferenceBonds<Dim>::build(cloud, properties, model);
+    X_ = std::move(reference.X);
+    volume_ = std::move(reference.volume);
+    families_ = std::move(reference.families);
+    bondVolume_ = std::move(reference.bondVolume);
+    influence_ = std::move(reference.influence);
+    maxFamily_ = families_.maxFamilySize();
+}
+
+template <int Dim> BondState<Dim> CorrespondenceModelBase<Dim>::initialState() const
+{
+    BondState<Dim> s;
+    const std::size_t nb = nBonds();
+    s.nInternal = material_.nInternalVariables();
+    s.nBonds = nb;
+    s.stride = nb + ConstitutiveModel::lanes; // room for a full vector of lanes past the last bond
+    s.stress.assign(6 * s.stride, 0.0);
+    s.internal.assign(static_cast<std::size_t>(s.nInternal) * nb, 0.0);
+    for (std::size_t b = 0; b < nb; ++b) material_.initialiseInternalVariables(s.internal.data() + b * s.nInternal);
+    s.F.assign(Dim * Dim * s.stride, 0.0);
+    for (std::size_t b = 0; b < s.stride; ++b) s.setDeformationGradient(b, Mat::Identity());
+    s.intact.assign(nb, 1);
+    return s;
+}
+
+template <int Dim> std::vector<double> CorrespondenceModelBase<Dim>::damage(const BondState<Dim>& state) const
+{
+    std::vector<double> out(nParticles(), 0.0);
+    for (std::size_t A = 0; A < nParticles(); ++A) {
+        const int n = families_.familySize(A);
+        if (n == 0) continue;
+        int intact = 0;
+        for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b) intact += state.intact[b];
+        out[A] = 1.0 - static_cast<double>(intact) / n;
+    }
+    return out;
+}
+
+template <int Dim> void CorrespondenceModelBase<Dim>::gatherForces(std::vector<Vec>& f) const
+{
+    const std::int64_t n = static_cast<std::int64_t>(nParticles());
+    if (f.size() != static_cast<std::size_t>(n)) f.resize(n);
+#pragma omp parallel for schedule(dynamic, 256) if (n >= parallelThreshold)
+    for (std::int64_t A = 0; A < n; ++A) f[A] = this->forceDensity(A);
+}
+
+template class CorrespondenceModelBase<2>;
+template class CorrespondenceModelBase<3>;
+
+} // namespace periSlide
