@@ -34,9 +34,7 @@ void ConstitutiveModel::integrate(Batch& batch) const
 
 std::unique_ptr<ConstitutiveModel> ConstitutiveModel::elasticPart() const
 {
-    // E and nu from K and G (isotropic elasticity).
-    const double K = bulkModulus(), G = shearModulus();
-    return std::make_unique<LinearElastic>(density(), 9.0 * K * G / (3.0 * K + G), (3.0 * K - 2.0 * G) / (2.0 * (3.0 * K + G)));
+    return std::make_unique<LinearElastic>(density(), youngsModulus(), poissonsRatio());
 }
 
 void ConstitutiveModelRegistry::add(const std::string& name, Factory factory) { Models::add(name, "", std::move(factory)); }

@@ -36,6 +36,12 @@ public:
     virtual double shearModulus() const = 0;
     /// The constrained (P-wave) modulus M = K + 4G/3: plane strain and 3D alike.
     double pWaveModulus() const { return bulkModulus() + 4.0 * shearModulus() / 3.0; }
+    /// Young's modulus and Poisson's ratio of the same isotropic elasticity.
+    double youngsModulus() const { return 9.0 * bulkModulus() * shearModulus() / (3.0 * bulkModulus() + shearModulus()); }
+    double poissonsRatio() const
+    {
+        return (3.0 * bulkModulus() - 2.0 * shearModulus()) / (2.0 * (3.0 * bulkModulus() + shearModulus()));
+    }
 
     /// How many internal variables each bond carries, their names (for restart files and output)
     /// and their initial values.

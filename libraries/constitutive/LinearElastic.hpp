@@ -21,8 +21,6 @@ public:
     double density() const override { return rho_; }
     double bulkModulus() const override { return E_ / (3.0 * (1.0 - 2.0 * nu_)); }
     double shearModulus() const override { return mu_; }
-    double youngsModulus() const { return E_; }
-    double poissonsRatio() const { return nu_; }
 
     void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, double* q) const override;
     void integrate(Batch& batch) const override;

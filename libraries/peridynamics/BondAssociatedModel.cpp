@@ -53,7 +53,7 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
     // in the last bits (the patch test holds to 1e-15).
     pairOffset_.assign(n, 0);
     blockOwner_.assign(n, 0);
-    std::int64_t total = 0, ownTotal = 0;
+    std::int64_t total = 0;
     {
         std::unordered_map<std::string, std::size_t> seen;
         std::vector<std::int64_t> key;
@@ -68,7 +68,6 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
             }
             std::string bytes(reinterpret_cast<const char*>(key.data()), key.size() * sizeof(std::int64_t));
             const std::int64_t size = static_cast<std::int64_t>(padded(m)) * m * Dim;
-            ownTotal += size;
             auto [it, inserted] = seen.emplace(std::move(bytes), A);
             blockOwner_[A] = it->second;
             if (inserted) {
@@ -80,13 +79,14 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
         }
         nUniqueBlocks_ = seen.size();
     }
+    if (material.nInternalVariables() > maxInternalVariables)
+        throw Error("BondAssociatedModel: more than " + std::to_string(maxInternalVariables) + " internal variables per bond");
     nPairs_ = 0;
     for (std::size_t A = 0; A < n; ++A) nPairs_ += static_cast<std::size_t>(families_.familySize(A)) * families_.familySize(A);
     const std::size_t bytes = static_cast<std::size_t>(total) * sizeof(double);
     using PS = PeridynamicProperties::PairStorage;
     precomputed_ = properties.pairStorage == PS::precomputed ||
                    (properties.pairStorage == PS::automatic && bytes <= automaticPairLimitBytes);
-    (void)ownTotal;
 
     Kinv_.resize(nb);
     m_.resize(nb);
@@ -397,9 +397,7 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
     }
     // Broken bonds go through the material like padding lanes: F = I before and after (a zero
     // increment) and internal variables in a scratch copy, so that nothing of theirs is updated.
-    constexpr int maxInternal = 16;
-    if (state.nInternal > maxInternal) throw Error("BondAssociatedModel: more than 16 internal variables per bond");
-    double brokenQ[lanes][maxInternal];
+    double brokenQ[lanes][maxInternalVariables];
     for (int c = 0; c < lanes; ++c) {
         const std::int64_t b = b0 + (c < count ? c : 0);
         batch.q[c] = state.internal.data() + b * state.nInternal;

@@ -95,6 +95,7 @@ private:
     using Base::material_, Base::stressUpdate_, Base::properties_, Base::X_, Base::volume_, Base::families_, Base::bondVolume_,
         Base::influence_, Base::maxFamily_, Base::gatherForces;
     static constexpr int lanes = 8; // bonds updated together in the F_xi kernel
+    static constexpr int maxInternalVariables = 16; // per bond, for the scratch copies of broken bonds
     static int padded(int n) { return (n + lanes - 1) / lanes * lanes; }
     void computeShapeTensors(std::size_t A, const std::vector<std::uint8_t>& intact);
     void buildPairBlock(std::size_t A, double* block) const;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 namespace periSlide {
@@ -30,7 +31,7 @@ ClassicCorrespondenceModel<Dim>::ClassicCorrespondenceModel(const ParticleCloud&
         throw Error(std::string(e.what()) + ": too few neighbours within the horizon " + formatNumber(properties.horizon) +
                     " m; use a larger horizonFactor, or check constant/particles");
     }
-    const double pi = 3.14159265358979323846, delta = properties.horizon;
+    const double pi = std::numbers::pi, delta = properties.horizon;
     micromodulus_ = Dim == 3 ? 18 * material.bulkModulus() / (pi * std::pow(delta, 4))
                              : 12 * (material.bulkModulus() + material.shearModulus() / 3) / (pi * std::pow(delta, 3));
     stabilisation_ = CorrespondenceStabilisationRegistry<Dim>::New(properties.stabilisation, properties.stabilisationCoefficient);

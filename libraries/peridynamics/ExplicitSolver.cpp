@@ -98,11 +98,10 @@ template <int Dim> auto ExplicitSolver<Dim>::bodyAcceleration(const StageSetting
     return b;
 }
 
-template <int Dim> void ExplicitSolver<Dim>::initialiseAccelerations(const Vec& body, double damping)
+template <int Dim> void ExplicitSolver<Dim>::initialiseAccelerations(const Vec& body)
 {
     model_.forcesFromStress(state_.x, state_.bonds, force_);
     for (std::size_t i = 0; i < force_.size(); ++i) state_.a[i] = force_[i] / rho_ + body; // the damping force enters in step()
-    (void)damping;
 }
 
 template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec& body)

@@ -59,7 +59,7 @@ public:
     void applyParticleFields(const ParticleFields& fields);
 
     /// Accelerations from the current state (after set-up or restart).
-    void initialiseAccelerations(const Vec& body, double damping = 0);
+    void initialiseAccelerations(const Vec& body);
     /// One velocity-Verlet step with viscous damping c and body acceleration `body` at the new time.
     void step(double dt, double damping, const Vec& body);
     /// The body acceleration of a stage at stage-relative time tau.

@@ -41,9 +41,7 @@ std::optional<MaterialFailure<Dim>> MaterialFailure<Dim>::read(const Dictionary&
         const Dictionary& bf = d.subDict("bondFailure");
         const std::string type = bf.getWord("type", BondFailureRegistry::names());
         const ConstitutiveModel& m = model.material();
-        const double K = m.bulkModulus(), G = m.shearModulus();
-        const BondFailureContext context{Dim, properties.horizon, 9.0 * K * G / (3.0 * K + G),
-                                         (3.0 * K - 2.0 * G) / (2.0 * (3.0 * K + G))};
+        const BondFailureContext context{Dim, properties.horizon, m.youngsModulus(), m.poissonsRatio()};
         criterion = BondFailureRegistry::create(type, bf.entry("type").where, "bond failure criterion", bf, context);
         bf.checkAllKeysUsed("bondFailure");
     }

@@ -392,8 +392,10 @@ TEST(Failure, BondsBrokenInAStepKeepTheStepsStrainIncrement)
 
 TEST(Failure, ThreeDimensionalBlockStretchedApartFallsFreely)
 {
-    // The 3D code path: eq. 17's 3D form gives s0, an isotropic stretch beyond it breaks every
-    // bond, every particle fails (K_xi singular) and accelerates at g to the bit.
+    // The 3D code path, configured as pdFoam does (MaterialFailure::read: E and nu from the
+    // material, the horizon from the properties): an isotropic stretch just above the critical
+    // stretch of eq. 17 breaks every bond and one just below none; every particle then fails
+    // (K_xi singular) and accelerates at g to the bit.
     const double dx = 0.5;
     const auto cloud = test::squareLattice(5, 5, dx, 5);
     PeridynamicProperties p;
@@ -401,14 +403,22 @@ TEST(Failure, ThreeDimensionalBlockStretchedApartFallsFreely)
     const Eigen::Vector3d g(0, 0, -9.81);
     ExplicitSolver<3> solver(cloud, p, std::make_unique<LinearElastic>(rho, E, nu), g);
     const double Gc = 50;
-    const double s0 = criticalStretchFromEnergyReleaseRate(Gc, E, nu, p.horizon, 3, false);
-    EXPECT_NEAR(s0, std::sqrt(5 * Gc / (9 * (E / (3 * (1 - 2 * nu))) * p.horizon)), 1e-15);
-    const auto d = Dictionary::parse("type criticalStretch; energyReleaseRate 50;");
-    const BondFailureContext context{3, p.horizon, E, nu};
-    solver.failure = MaterialFailure<3>(solver.model(), BondFailureRegistry::create("criticalStretch", d.where(), "criterion", d, context),
-                                        true);
+    const double s0 = std::sqrt(5 * Gc / (6 * E * p.horizon)); // nu = 1/4: Silling & Askari (2005)
+    solver.failure =
+        MaterialFailure<3>::read(Dictionary::parse("bondFailure { type criticalStretch; energyReleaseRate 50; }"), p, solver.model());
+    ASSERT_TRUE(solver.failure);
+    {
+        // Just below s0 no bond breaks, so the dictionary's s0 is eq. 17's to within 1e-6.
+        ExplicitSolver<3> below(cloud, p, std::make_unique<LinearElastic>(rho, E, nu), g);
+        below.failure = MaterialFailure<3>::read(Dictionary::parse("bondFailure { type criticalStretch; energyReleaseRate 50; }"), p,
+                                                 below.model());
+        for (auto& x : below.state().x) x *= 1 + s0 * (1 - 1e-6);
+        below.initialiseAccelerations(g);
+        below.step(1e-12, 0.0, g);
+        EXPECT_EQ(brokenBonds(below.state().bonds), 0);
+    }
     auto& s = solver.state();
-    for (auto& x : s.x) x *= 1 + 2 * s0;
+    for (auto& x : s.x) x *= 1 + s0 * (1 + 1e-6); // just above s0: every bond breaks
     solver.initialiseAccelerations(g);
     solver.step(1e-3, 0.0, g);
     EXPECT_EQ(brokenBonds(s.bonds), static_cast<std::int64_t>(s.bonds.nBonds));

@@ -227,8 +227,8 @@ TEST(Solver, RandomPerturbationStaysBoundedWithoutZeroEnergyModes)
     // A free elastic block kicked with random particle velocities (every wavelength down to the
     // lattice spacing): with the bond-associated F_xi no mode escapes the strain energy, so the
     // total energy stays at its initial value and no particle can move faster than energy allows,
-    // |v| <= sqrt(2 E_0 / m). (The classic correspondence model, one F per particle, is not
-    // implemented yet, so its growing spurious mode cannot be shown beside it.)
+    // |v| <= sqrt(2 E_0 / m). (The classic correspondence model without stabilisation is run the
+    // same way beside it in ClassicCorrespondenceTest.cpp, where its spurious mode shows.)
     const double dx = 0.5;
     auto cloud = test::squareLattice(16, 16, dx);
     auto solver = makeSolver(cloud);
