@@ -30,6 +30,12 @@ std::string gnuplotQuoted(const std::filesystem::path& p)
     return s + "'";
 }
 
+bool gnuplotAvailable()
+{
+    static const bool available = std::system("command -v gnuplot > /dev/null 2>&1") == 0;
+    return available;
+}
+
 bool renderGnuplotPng(const std::filesystem::path& png, const std::string& commands, std::string& why, int width, int height)
 {
     namespace fs = std::filesystem;
@@ -42,7 +48,7 @@ bool renderGnuplotPng(const std::filesystem::path& png, const std::string& comma
          << commands << "\nunset output\n";
     writeFileAtomically(script, [&](std::ostream& os) { os << body.str(); });
 
-    if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+    if (!gnuplotAvailable()) {
         why = "gnuplot is not installed (apt-get install gnuplot-nox); the data and " + script.string() + " are written";
         return false;
     }

@@ -14,6 +14,9 @@ namespace periSlide {
 bool renderGnuplotPng(const std::filesystem::path& png, const std::string& commands, std::string& why, int width = 900,
                       int height = 600);
 
+/// Whether gnuplot is on PATH (asked once per process).
+bool gnuplotAvailable();
+
 /// A path quoted for a gnuplot script.
 std::string gnuplotQuoted(const std::filesystem::path& p);
 

@@ -48,14 +48,6 @@ double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, con
     return (a + t * ab - p).norm();
 }
 
-double Polygon::distanceToEdge(std::size_t edge, const Eigen::Vector2d& p) const
-{
-    if (edge >= vertices_.size())
-        throw Error("edge " + std::to_string(edge) + " does not exist; the polygon has edges 0 to " +
-                    std::to_string(vertices_.size() - 1));
-    return distanceToSegment(p, vertices_[edge], vertices_[(edge + 1) % vertices_.size()]);
-}
-
 namespace {
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 bool segmentsCross(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const Eigen::Vector2d& q1, const Eigen::Vector2d& q2)

@@ -19,7 +19,6 @@ public:
     /// edge may fall on either side; the lattices put points half a spacing off the edges.
     bool contains(const Eigen::Vector2d& p) const;
     /// Shortest distance from p to edge i (a segment).
-    double distanceToEdge(std::size_t edge, const Eigen::Vector2d& p) const;
     /// True if two edges that are not neighbours cross (the polygon is not simple).
     bool selfIntersects() const;
     Eigen::Vector2d lower() const;

@@ -2,6 +2,7 @@
 
 #include "core/AtomicFile.hpp"
 #include "core/GnuplotFigure.hpp"
+#include "postProcessing/DisplacementField.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -65,12 +66,11 @@ void drawParticlePicture(const Case& c, const ParticleCloud& cloud, const TimeDi
         throw IOError(fieldFile.string(), "holds " + std::to_string(values.size()) + " values for " + std::to_string(cloud.size()) + " particles");
 
     std::vector<Vector3> points = cloud.positions;
-    if (!o.referencePositions && std::filesystem::exists(timeDir / "D")) {
-        const auto D = readField<Vector3>(timeDir / "D");
-        if (D.size() == points.size())
-            for (std::size_t i = 0; i < points.size(); ++i) points[i] += D[i];
-    }
-    const bool scalar = fieldClass(fieldFile) == "scalarField" || fieldClass(fieldFile) == "labelField";
+    if (!o.referencePositions)
+        if (const auto D = readDisplacementField(c, time.name, cloud.size()))
+            for (std::size_t i = 0; i < points.size(); ++i) points[i] += (*D)[i];
+    const std::string type = fieldClass(fieldFile);
+    const bool scalar = type == "scalarField" || type == "labelField";
     const std::string label = scalar ? o.field : o.field + "_" + o.component;
     const auto dir = c.postProcessing("plotParticles");
     const auto dat = dir / (label + "_" + time.name + ".dat");

@@ -72,7 +72,6 @@ RunoutTable collectRunoutTable(const std::filesystem::path& studyRoot, const Run
     namespace fs = std::filesystem;
     RunoutTable table;
     table.parameter = spec.parameter;
-    table.units = spec.units;
     table.axisLabel = spec.axisLabel();
     std::string definitionCase;
     for (const RunoutTableCase& c : spec.cases) {
@@ -99,7 +98,6 @@ RunoutTable collectRunoutTable(const std::filesystem::path& studyRoot, const Run
         row.finalRunout = summary.get<double>("finalRunout");
         row.finalMaxHorizontalDisplacement = summary.get<double>("finalMaxHorizontalDisplacement");
         row.finalTime = summary.get<double>("finalTime");
-        row.peakRunout = summary.getOrDefault<double>("peakRunout", row.finalRunout);
         const std::string method = summary.get<std::string>("method");
         const std::string definition = summary.getOrDefault<std::string>("definition", method);
         if (definitionCase.empty()) {
@@ -121,7 +119,6 @@ void writeRunoutTable(const std::filesystem::path& studyRoot, const RunoutTable&
 {
     namespace fs = std::filesystem;
     const fs::path dir = studyRoot / "postProcessing" / "runoutTable";
-    fs::create_directories(dir);
     const fs::path dat = dir / "runoutTable.dat";
     writeFileAtomically(dat, [&](std::ostream& os) {
         os << "# Final run-out of each case of the study, written by tabulateRunout\n"

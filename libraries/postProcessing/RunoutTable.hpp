@@ -48,11 +48,10 @@ struct RunoutTableRow {
     double finalRunout = 0;
     double finalMaxHorizontalDisplacement = 0;
     double finalTime = 0;
-    double peakRunout = 0;
 };
 
 struct RunoutTable {
-    std::string parameter, units, axisLabel;
+    std::string parameter, axisLabel;
     std::string method;             // of the run-out, as computeRunout wrote it (the same for all rows)
     std::string definition;
     std::vector<RunoutTableRow> rows;

@@ -6,6 +6,8 @@
 #include "core/FoamFile.hpp"
 #include "core/TimeSeriesTable.hpp"
 
+#include "core/GnuplotFigure.hpp"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -104,7 +106,7 @@ TEST(PrepareGroundMotionApp, TutorialDictionaryWritesTheSolverInput)
     EXPECT_NEAR(summary.subDict("intensityMeasures").get<double>("PGA_g"), 0.3, 1e-9);
     // The tutorial's motion stands for a non-pulse record (the paper's RSN 162).
     EXPECT_EQ(summary.subDict("pulse").get<std::string>("class"), "non-pulse");
-    if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
+    if (gnuplotAvailable()) {
         EXPECT_GT(std::filesystem::file_size(out / "groundMotion.png"), 10000u);
     }
 }

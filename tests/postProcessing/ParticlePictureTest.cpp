@@ -5,6 +5,8 @@
 
 #include "TemporaryDirectory.hpp"
 
+#include "core/GnuplotFigure.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -54,7 +56,7 @@ TEST(ParticlePicture, DataAtCurrentPositionsAndAFigure)
         ++i;
     }
     EXPECT_EQ(i, cloud.size());
-    if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
+    if (gnuplotAvailable()) {
         EXPECT_GT(std::filesystem::file_size(c.postProcessing("plotParticles") / "D_x_2.png"), 1000u) << log.str();
     }
 }

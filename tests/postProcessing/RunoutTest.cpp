@@ -7,6 +7,8 @@
 
 #include "TemporaryDirectory.hpp"
 
+#include "core/GnuplotFigure.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -97,6 +99,6 @@ TEST(RunoutHistory, WritesTheTableTheSummaryAndTheFigure)
     while (std::getline(dat, line))
         if (!line.empty() && line[0] != '#') ++rows;
     EXPECT_EQ(rows, 3);
-    if (std::system("command -v gnuplot > /dev/null 2>&1") == 0)
+    if (gnuplotAvailable())
         EXPECT_GT(std::filesystem::file_size(c.postProcessing("runout") / "runout.png"), 1000u) << log.str();
 }

@@ -8,6 +8,8 @@
 
 #include "TemporaryDirectory.hpp"
 
+#include "core/GnuplotFigure.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -124,7 +126,7 @@ TEST(RunoutTable, HoldsEachSummarysNumbersInTheOrderOfTheDictionary)
     EXPECT_NE(printed.str().find("4.0625"), std::string::npos);
 
     // The figure, where gnuplot is installed (a PNG starts with the 8-byte PNG signature).
-    if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
+    if (gnuplotAvailable()) {
         std::ifstream png(dir.path() / "postProcessing/runoutTable/runoutTable.png", std::ios::binary);
         char magic[4] = {};
         png.read(magic, 4);

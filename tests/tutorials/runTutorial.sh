@@ -1,8 +1,8 @@
 #!/bin/sh
 # runTutorial.sh SOURCE_DIR BUILD_DIR TUTORIAL WORK_DIR [END_TIME]: clone the tutorial, run its
 # Allrun, and check the outputs every tutorial promises (particles, VTK series). With END_TIME the
-# solver stops there (system/controlDict endTime, and PERISLIDE_END_TIME for the cases a sweep
-# tutorial makes), so that the test suite runs every stage of a long tutorial in seconds.
+# solver stops there (system/controlDict endTime), so that the test suite runs every stage of a
+# long tutorial in seconds (the studies, whose cases are clones, go through runStudy.sh).
 set -eu
 src=$1; build=$2; tutorial=$3; work=$4; endTime=${5:-}
 name=$(basename "$tutorial")
@@ -14,7 +14,6 @@ pdCloneCase "$src/tutorials/$tutorial" "$work/$name"
 cd "$work/$name"
 if [ -n "$endTime" ]; then
     . "$src/etc/RunFunctions"
-    export PERISLIDE_END_TIME=$endTime
     if grep -q "^endTime[[:space:]]" system/controlDict; then setEntry system/controlDict endTime "$endTime"; fi
 fi
 ./Allrun
