@@ -521,6 +521,14 @@ std::string Dictionary::getWordOrDefault(const std::string& key, const std::stri
 
 void Dictionary::markUsed(const std::string& key) const { used_.insert(key); }
 
+void Dictionary::markAllUsed() const
+{
+    for (const auto& k : keys()) {
+        markUsed(k);
+        if (isDictionary(k)) subDict(k).markAllUsed();
+    }
+}
+
 std::vector<const Entry*> Dictionary::unusedEntries() const
 {
     std::vector<const Entry*> out;

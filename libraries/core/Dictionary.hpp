@@ -103,6 +103,8 @@ public:
     // ---- unknown-key reporting -------------------------------------------------------------
     /// Mark a key as understood without reading it (e.g. keys another application owns).
     void markUsed(const std::string& key) const;
+    /// Mark every key here and in every sub-dictionary (e.g. a section another mode reads).
+    void markAllUsed() const;
     /// Every key that no look-up asked for, here and (recursively) in used sub-dictionaries.
     std::vector<const Entry*> unusedEntries() const;
     /// Throws an InputError naming each unused key (with a "did you mean" suggestion).

@@ -1,7 +1,6 @@
 #include "groundMotion/DaubechiesWavelet.hpp"
 
 #include "core/Error.hpp"
-#include "groundMotion/FourierSpectrum.hpp"
 
 #include <gsl/gsl_wavelet.h>
 
@@ -47,12 +46,6 @@ DaubechiesWavelet::DaubechiesWavelet(int vanishingMoments, int levels)
     psi_.resize(f.size());
     for (std::size_t i = 0; i < f.size(); ++i) psi_[i] = s * f[i];
     support_ = step_ * static_cast<double>(psi_.size() - 1);
-    // Centre frequency: peak of |Psi(f)|, on a fine grid (zero padded to 64 times the support).
-    const FourierSpectrum spectrum = computeFourierSpectrum(psi_, step_, 64 * psi_.size());
-    std::size_t best = 1;
-    for (std::size_t k = 1; k < spectrum.amplitudes.size(); ++k)
-        if (spectrum.amplitudes[k] > spectrum.amplitudes[best]) best = k;
-    spectralPeak_ = spectrum.frequencies[best];
     // MATLAB centfrq convention: the DFT over the support only, frequencies k / support.
     const double fullSupport = 2.0 * vanishingMoments - 1.0; // [0, 2N-1]; the table stops one step short
     double bestAmplitude = -1;

@@ -23,13 +23,12 @@ public:
     /// MATLAB convention is kept so that Tp compares with published values.)
     double centreFrequency() const { return centreFrequency_; }
     /// The frequency where the continuous |Psi(f)| peaks (for reference).
-    double spectralPeakFrequency() const { return spectralPeak_; }
     const std::vector<double>& table() const { return psi_; }
     double step() const { return step_; }
 
 private:
     std::vector<double> psi_;
-    double step_ = 0, support_ = 0, centreFrequency_ = 0, spectralPeak_ = 0;
+    double step_ = 0, support_ = 0, centreFrequency_ = 0;
 };
 
 } // namespace periSlide

@@ -21,14 +21,6 @@ void checkPulse(const PulseParameters& p)
 }
 } // namespace
 
-double pulseVelocity(const PulseParameters& p, double t)
-{
-    const double u = t - p.peakTime;
-    if (std::abs(u) > p.gamma / (2.0 * p.frequency)) return 0.0;
-    const double nu = p.phaseDeg * pi / 180.0;
-    return 0.5 * p.amplitude * (1.0 + std::cos(2 * pi * p.frequency * u / p.gamma)) * std::cos(2 * pi * p.frequency * u + nu);
-}
-
 double pulseAcceleration(const PulseParameters& p, double t)
 {
     const double u = t - p.peakTime;

@@ -52,8 +52,7 @@ struct StochasticParameters {
     std::uint64_t seed = 1;
 };
 
-/// The pulse velocity and acceleration at time t.
-double pulseVelocity(const PulseParameters& p, double t);
+/// The pulse acceleration at time t (the time derivative of the pulse velocity).
 double pulseAcceleration(const PulseParameters& p, double t);
 
 /// The MP pulse sampled at dt over [0, duration].

@@ -54,7 +54,7 @@ std::optional<BishopResult> bishopFactorOfSafety(const GroundProfile& ground, co
             in = true;
         }
         if ((!below || k == samples) && in) {
-            const double end = below ? x : x;
+            const double end = x;
             if (end - start > bestEnd - bestStart) {
                 bestStart = start;
                 bestEnd = end;
@@ -132,15 +132,14 @@ std::optional<CriticalCircle> findCriticalCircle(const GroundProfile& ground, co
     auto radiiFor = [&](const Eigen::Vector2d& centre, int n, double rMin, double rMax) {
         for (int k = 0; k < n; ++k) consider({centre, rMin + (rMax - rMin) * (k + 0.5) / n});
     };
+    const double yMax = ground.yMax();
     for (int i = 0; i < s.nx; ++i)
         for (int j = 0; j < s.ny; ++j) {
             Eigen::Vector2d c(s.centreMin.x() + (s.centreMax.x() - s.centreMin.x()) * (s.nx > 1 ? double(i) / (s.nx - 1) : 0.5),
                               s.centreMin.y() + (s.centreMax.y() - s.centreMin.y()) * (s.ny > 1 ? double(j) / (s.ny - 1) : 0.5));
-            // From just below the lowest surface point under the circle to tangent to the firm base.
+            // From the radius that reaches the highest ground point to tangent to the firm base.
             const double rMax = c.y() - ground.baseLevel();
-            double surfaceLow = ground.yMax();
-            for (const auto& p : ground.surface()) surfaceLow = std::min(surfaceLow, p.y());
-            const double rMin = std::max(0.0, c.y() - ground.yMax());
+            const double rMin = std::max(0.0, c.y() - yMax);
             if (rMax > rMin) radiiFor(c, s.nRadii, rMin, rMax);
         }
     if (!best) return best;

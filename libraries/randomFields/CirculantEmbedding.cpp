@@ -71,7 +71,6 @@ CirculantEmbedding::CirculantEmbedding(const CorrelationModel& model, int nDim, 
             minLambda = std::min(minLambda, c[2 * k]);
         }
         if (minLambda >= -1e-8 * maxLambda) {
-            clipped_ = -minLambda / maxLambda;
             sqrtLambda_.resize(n);
             for (std::size_t k = 0; k < n; ++k) sqrtLambda_[k] = std::sqrt(std::max(0.0, c[2 * k]) / n);
             log << "circulant embedding: periodic grid " << size_[0] << " x " << size_[1];

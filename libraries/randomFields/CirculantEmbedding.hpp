@@ -28,13 +28,11 @@ public:
     std::vector<double> sample(const RandomStream& random, std::uint32_t stream) const;
 
     std::array<int, 3> embeddingSize() const { return size_; }
-    double clippedEigenvalue() const { return clipped_; }
 
 private:
     int dim_;
     std::array<int, 3> nodes_, size_{1, 1, 1};
     std::vector<double> sqrtLambda_; // sqrt(lambda / N) per periodic node
-    double clipped_ = 0;             // the most negative eigenvalue set to 0 (relative to max)
 };
 
 /// In-place DFT (forward, unnormalised) of interleaved complex data on a periodic grid `size`,

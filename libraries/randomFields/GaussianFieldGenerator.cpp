@@ -51,11 +51,6 @@ std::unique_ptr<GaussianFieldGenerator> GaussianFieldGenerator::New(const std::s
                                                                     std::shared_ptr<const CorrelationModel> model,
                                                                     const PointSet& points, std::ostream& log)
 {
-    if (!Generators::contains(name)) {
-        std::string msg = "unknown random field generator '" + name + "'; the generators are:";
-        for (const auto& n : names()) msg += " " + n;
-        throw Error(msg);
-    }
     return Generators::create(name, coeffs.where(), "random field generator", coeffs, std::move(model), points, log);
 }
 

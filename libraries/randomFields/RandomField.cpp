@@ -13,7 +13,7 @@ RandomField::RandomField(const Dictionary& dict, const PointSet& points, std::os
     for (const auto& n : GaussianFieldGenerator::names())
         if (n != name && dict.found(n + "Coeffs")) {
             dict.markUsed(n + "Coeffs");
-            if (dict.isDictionary(n + "Coeffs")) markAllKeysUsed(dict.subDict(n + "Coeffs"));
+            if (dict.isDictionary(n + "Coeffs")) dict.subDict(n + "Coeffs").markAllUsed();
         }
     const Dictionary empty(dict.name() + "/" + name + "Coeffs");
     const Dictionary& coeffs = dict.found(name + "Coeffs") ? dict.subDict(name + "Coeffs") : empty;
@@ -45,14 +45,6 @@ std::pair<std::vector<double>, std::vector<double>> crossCorrelatedPair(const Ga
     const double c = std::sqrt(1 - r * r);
     for (std::size_t i = 0; i < z2.size(); ++i) z2[i] = r * z1[i] + c * z2[i];
     return {std::move(z1), std::move(z2)};
-}
-
-void markAllKeysUsed(const Dictionary& dict)
-{
-    for (const auto& k : dict.keys()) {
-        dict.markUsed(k);
-        if (dict.isDictionary(k)) markAllKeysUsed(dict.subDict(k));
-    }
 }
 
 FieldStatistics fieldStatistics(std::span<const double> values)

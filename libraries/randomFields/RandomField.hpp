@@ -50,9 +50,6 @@ private:
 std::pair<std::vector<double>, std::vector<double>> crossCorrelatedPair(const GaussianFieldGenerator& g,
                                                                         const RandomStream& random, double r);
 
-/// Mark every key of `dict` and of its sub-dictionaries as read (settings that are valid but do not
-/// apply, e.g. the coefficients of a generator not chosen), so checkAllKeysUsed passes over them.
-void markAllKeysUsed(const Dictionary& dict);
 
 /// Sample statistics of the values of a field over its points (unweighted).
 struct FieldStatistics {

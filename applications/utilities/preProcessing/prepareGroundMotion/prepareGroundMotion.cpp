@@ -29,12 +29,7 @@ namespace {
 void ignoreSection(const Dictionary& dict, const std::string& key)
 {
     dict.markUsed(key);
-    if (!dict.found(key) || !dict.isDictionary(key)) return;
-    const Dictionary& d = dict.subDict(key);
-    for (const std::string& k : d.keys()) {
-        if (d.isDictionary(k)) ignoreSection(d, k);
-        d.markUsed(k);
-    }
+    if (dict.found(key) && dict.isDictionary(key)) dict.subDict(key).markAllUsed();
 }
 
 struct Options {

@@ -94,7 +94,7 @@ int main(int argc, char** argv)
         std::string titleTail = " (uniform)";
         if (uniform) {
             // The homogeneous case: only the mean matters; the other keys stay valid for `random`.
-            markAllKeysUsed(dict);
+            dict.markAllUsed();
             first.values.assign(cloud.size(), dict.get<double>("mean"));
             first.summary.setValue("mode", std::string("uniform"));
             std::cout << "Uniform " << first.name << " = " << first.values.front() << " " << first.units << std::endl;
