@@ -74,7 +74,7 @@ void writeOutputs(const PreparedGroundMotion& p, const Options& o, const std::fi
     GroundMotionAnalysis an = analyseGroundMotion(p.processed, o.analysis, &p.source.acceleration);
     if (!p.source.orientationPartner.empty() && o.analysis.pulseIdentification) {
         // Pulse orientation of the as-read pair (the record and its other horizontal component).
-        const Accelerogram a1 = toAccelerogram(p.source.record);
+        const Accelerogram& a1 = p.source.acceleration; // the record as read, in m/s^2
         const Accelerogram a2 = toAccelerogram(readGroundMotionFile(p.source.orientationPartner));
         if (std::abs(a1.dt - a2.dt) > 1e-12 * a1.dt)
             throw InputError(p.source.orientationPartnerWhere, "orientationPartner " + p.source.orientationPartner.string() +
