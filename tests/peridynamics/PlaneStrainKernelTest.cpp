@@ -1,0 +1,75 @@
+// The vectorised plane-strain kernel (BondAssociatedModel::planeStrainLanes, used with the default
+// variational force state) writes out the Hughes-Winget update (eq. 37-46) by hand; the bondStress
+// force state integrates each bond with constitutive/HughesWinget.hpp instead. The stress update
+// does not depend on the force state, so over a few steps of a large non-affine motion (rotation
+// with random perturbations) both must give the same bond stresses and internal variables, for
+// linear elastic and Drucker-Prager soil.
+
+#include "Lattice.hpp"
+
+#include "constitutive/DruckerPrager.hpp"
+#include "constitutive/LinearElastic.hpp"
+#include "peridynamics/BondAssociatedModel.hpp"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace periSlide;
+
+namespace {
+std::unique_ptr<ConstitutiveModel> material(bool druckerPrager)
+{
+    if (druckerPrager)
+        return std::make_unique<DruckerPrager>(Dictionary::parse(
+            "model DruckerPrager; rho 2500; E 30e6; nu 0.25; cohesion 5e3; frictionAngle 15; dilationAngle 0; beta 1;"));
+    return std::make_unique<LinearElastic>(2500, 30e6, 0.25);
+}
+} // namespace
+
+TEST(PlaneStrainKernel, AgreesWithTheScalarHughesWingetUpdate)
+{
+    const auto cloud = test::squareLattice(12, 12, 0.5);
+    for (const bool druckerPrager : {false, true}) {
+        SCOPED_TRACE(druckerPrager ? "Drucker-Prager" : "linear elastic");
+        const auto soil = material(druckerPrager);
+        PeridynamicProperties vectorised, scalar;
+        vectorised.horizon = scalar.horizon = 1.5;
+        scalar.forceState = PeridynamicProperties::ForceState::bondStress;
+        BondAssociatedModel<2> a(cloud, vectorised, *soil), b(cloud, scalar, *soil);
+        auto sa = a.initialState(), sb = b.initialState();
+        std::vector<Eigen::Vector2d> x(cloud.size());
+        std::uint64_t seed = 11;
+        for (int step = 1; step <= 20; ++step) {
+            const double angle = 0.02 * step; // up to 0.4 rad
+            const Eigen::Matrix2d R = Eigen::Rotation2Dd(angle).toRotationMatrix();
+            for (std::size_t i = 0; i < x.size(); ++i) {
+                seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+                const double r = static_cast<double>(seed >> 11) / 9007199254740992.0 - 0.5;
+                const Eigen::Vector2d X = a.referencePositions()[i];
+                x[i] = R * (X + Eigen::Vector2d(0.01 * step * X.y(), 0.0)) + Eigen::Vector2d(2e-3 * r, -1e-3 * r);
+            }
+            a.updateBonds(x, sa);
+            b.updateBonds(x, sb);
+        }
+        double scale = 0, worst = 0;
+        for (std::size_t k = 0; k < sa.nBonds; ++k)
+            for (int c = 0; c < 6; ++c) {
+                scale = std::max(scale, std::abs(sb.stress[c * sb.stride + k]));
+                worst = std::max(worst, std::abs(sa.stress[c * sa.stride + k] - sb.stress[c * sb.stride + k]));
+            }
+        double worstQ = 0;
+        for (std::size_t k = 0; k < sa.internal.size(); ++k) worstQ = std::max(worstQ, std::abs(sa.internal[k] - sb.internal[k]));
+        std::cout << "largest stress difference " << worst << " Pa of " << scale << " Pa; internal variables " << worstQ << "\n";
+        EXPECT_GT(scale, 1e4);                // the motion does load the bonds
+        if (druckerPrager) {                  // and the soil yields: the plastic returns are compared too
+            double plastic = 0;
+            for (std::size_t k = 0; k < sb.nBonds; ++k)
+                plastic = std::max(plastic, sb.internal[k * sb.nInternal + DruckerPrager::equivalentPlasticStrain]);
+            EXPECT_GT(plastic, 1e-4);
+        }
+        EXPECT_LT(worst, 1e-9 * scale);       // round-off of two orders of the same operations, over 20 steps
+        EXPECT_LT(worstQ, 1e-9 * (1 + 5e3)); // cohesion is the largest internal variable (Pa)
+    }
+}
