@@ -31,6 +31,23 @@ find_package(GSL REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
+# The time loop is written for the vector units of the CPU it runs on (AVX2, AVX-512 where there
+# are: twice the bonds per pass of the pair-block products): by default the build targets the build
+# host's CPU, as GROMACS and LAMMPS builds do. For cluster nodes that differ from the build host,
+# name their architecture (-DPERISLIDE_ARCH=x86-64-v3, znver4, ...), or give an empty value for the
+# compiler's generic target (portable, about 1.5 times slower in the time loop).
+set(PERISLIDE_ARCH "native" CACHE STRING "-march= of the build (native: the build host's CPU; empty: the compiler's generic target)")
+if(PERISLIDE_ARCH)
+  include(CheckCXXCompilerFlag)
+  string(MAKE_C_IDENTIFIER "PERISLIDE_MARCH_${PERISLIDE_ARCH}" marchCheck)
+  check_cxx_compiler_flag("-march=${PERISLIDE_ARCH}" ${marchCheck})
+  if(${marchCheck})
+    add_compile_options(-march=${PERISLIDE_ARCH})
+  else()
+    message(WARNING "PERISLIDE_ARCH: the compiler does not take -march=${PERISLIDE_ARCH}; building for its generic target")
+  endif()
+endif()
+
 # -Wrestrict: GCC 12 reports false positives on std::string concatenation (GCC bug 105329).
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-restrict)
 
