@@ -67,7 +67,7 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
                 key.push_back(std::llround(bondVolume_[o + k] / (dx * dx * (Dim == 3 ? dx : 1.0)) * 1e9));
             }
             std::string bytes(reinterpret_cast<const char*>(key.data()), key.size() * sizeof(std::int64_t));
-            const std::int64_t size = static_cast<std::int64_t>(padded(m)) * m * Dim;
+            const std::int64_t size = static_cast<std::int64_t>(blockSize(m));
             auto [it, inserted] = seen.emplace(std::move(bytes), A);
             blockOwner_[A] = it->second;
             if (inserted) {
@@ -90,7 +90,7 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
 
     Kinv_.resize(nb);
     m_.resize(nb);
-    alpha_.resize(nb);
+    alpha_.resize(nb + lanes);
     t_.assign(nb, Vec::Zero());
     intactRef_.assign(nb, 1);
     privateBlock_.assign(n, 0);
@@ -126,15 +126,10 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
         throw Error(os.str());
     }
     if (precomputed_) {
-        pairBlocks_.assign(total, 0.0);
+        blocks_.assign(total, 0.0);
 #pragma omp parallel for schedule(dynamic, 16)
         for (std::int64_t A = 0; A < static_cast<std::int64_t>(n); ++A)
-            if (blockOwner_[A] == static_cast<std::size_t>(A)) buildPairBlock(A, pairBlocks_.data() + pairOffset_[A]);
-        pairBlocksT_.assign(total, 0.0);
-#pragma omp parallel for schedule(dynamic, 16)
-        for (std::int64_t A = 0; A < static_cast<std::int64_t>(n); ++A)
-            if (blockOwner_[A] == static_cast<std::size_t>(A))
-                transposeBlock(families_.familySize(A), pairBlocks_.data() + pairOffset_[A], pairBlocksT_.data() + pairOffset_[A]);
+            if (blockOwner_[A] == static_cast<std::size_t>(A)) buildPairBlock(A, blocks_.data() + pairOffset_[A]);
     }
 }
 
@@ -163,13 +158,10 @@ template <int Dim> void BondAssociatedModel<Dim>::updateReference(std::size_t A,
     if (!privateBlock_[A]) {
         privateBlock_[A] = 1;
         blockOwner_[A] = A;
-        pairOffset_[A] = static_cast<std::int64_t>(pairBlocks_.size());
-        const int m = families_.familySize(A);
-        pairBlocks_.resize(pairBlocks_.size() + static_cast<std::size_t>(padded(m)) * m * Dim);
-        pairBlocksT_.resize(pairBlocks_.size());
+        pairOffset_[A] = static_cast<std::int64_t>(blocks_.size());
+        blocks_.resize(blocks_.size() + blockSize(families_.familySize(A)));
     }
-    buildPairBlock(A, pairBlocks_.data() + pairOffset_[A]);
-    transposeBlock(families_.familySize(A), pairBlocks_.data() + pairOffset_[A], pairBlocksT_.data() + pairOffset_[A]);
+    buildPairBlock(A, blocks_.data() + pairOffset_[A]);
 }
 
 template <int Dim> bool BondAssociatedModel<Dim>::rebuildReference(std::size_t A, const std::vector<std::uint8_t>& intact)
@@ -234,15 +226,27 @@ void BondAssociatedModel<Dim>::computeShapeTensors(std::size_t A, const std::vec
     }
 }
 
-template <int Dim> void BondAssociatedModel<Dim>::buildPairBlock(std::size_t A, double* g) const
+template <int Dim> void BondAssociatedModel<Dim>::buildPairBlock(std::size_t A, double* block) const
 {
-    // g[(k2 * Dim + j) * nPad + k] = omega_xi_k(xi_k, xi_k2) V_k2 (K_k^-1 xi_k2)_j: for fixed
-    // (k2, j) contiguous over the bonds k (zero-padded to nPad), so that the time loop updates a
-    // vector of bonds at once without reordering any sum.
+    // wT[k2 * nPad + k] = W(xi_k, xi_k2) = omega_xi_k(xi_k, xi_k2) V_k2 (eq. 12, 14): for fixed k2
+    // contiguous over the bonds k, so that the time loop updates a vector of bonds at once without
+    // reordering any sum; w[k * nPad + k2] the same weights for fixed k (the forces); then
+    // K_k^-1 (i, j) at kinv[(i * Dim + j) * nPad + k] and xi_k at xi[d * nPad + k]. A broken
+    // neighbour k2 has zero weight (its volume is out of K_xi and N_xi alike).
     const std::int64_t o = families_.offsets[A];
     const int n = families_.familySize(A);
     const int nPad = padded(n);
-    std::fill(g, g + static_cast<std::size_t>(nPad) * n * Dim, 0.0);
+    std::fill(block, block + blockSize(n), 0.0);
+    double* wT = block;
+    double* w = wT + static_cast<std::size_t>(n) * nPad;
+    double* kinv = w + static_cast<std::size_t>(n) * nPad;
+    double* xiRows = kinv + Dim * Dim * nPad;
+    for (int k = 0; k < n; ++k) {
+        const Vec xi = X_[families_.neighbours[o + k]] - X_[A];
+        for (int d = 0; d < Dim; ++d) xiRows[d * nPad + k] = xi[d];
+        for (int i = 0; i < Dim; ++i)
+            for (int j = 0; j < Dim; ++j) kinv[(i * Dim + j) * nPad + k] = Kinv_[o + k](i, j);
+    }
     for (int k2 = 0; k2 < n; ++k2) {
         const Vec xi2 = X_[families_.neighbours[o + k2]] - X_[A];
         const double L2 = xi2.norm();
@@ -251,20 +255,11 @@ template <int Dim> void BondAssociatedModel<Dim>::buildPairBlock(std::size_t A, 
         for (int k = 0; k < n; ++k) {
             const Vec xi = X_[families_.neighbours[o + k]] - X_[A];
             const double L = xi.norm();
-            const Vec gk = (biasedWeight(L, xi / L, L2, u2) * V2) * (Kinv_[o + k] * xi2);
-            for (int j = 0; j < Dim; ++j) g[(k2 * Dim + j) * nPad + k] = gk[j];
+            const double weight = biasedWeight(L, xi / L, L2, u2) * V2;
+            wT[k2 * nPad + k] = weight;
+            w[k * nPad + k2] = weight;
         }
     }
-}
-
-template <int Dim> void BondAssociatedModel<Dim>::transposeBlock(int n, const double* g, double* gT)
-{
-    // gT[(k * Dim + j) * nPad + k2] = g[(k2 * Dim + j) * nPad + k], zero-padded.
-    const int nPad = padded(n);
-    std::fill(gT, gT + static_cast<std::size_t>(nPad) * n * Dim, 0.0);
-    for (int k2 = 0; k2 < n; ++k2)
-        for (int j = 0; j < Dim; ++j)
-            for (int k = 0; k < n; ++k) gT[(k * Dim + j) * nPad + k2] = g[(k2 * Dim + j) * nPad + k];
 }
 
 template <int Dim>
@@ -280,93 +275,130 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
         for (int k = 0; k < n; ++k) t_[o + k].setZero();
         return;
     }
-    const int nPad = padded(n);
-    double* y = scratch;                        // Dim x n: deformed bonds Y<xi'> (SoA)
-    double* ap = y + Dim * maxFamily_;          // Dim x Dim x nPad: alpha_xi P_xi (variational)
-    const double *g, *gT;
+    constexpr int D2 = Dim * Dim;
+    const int nPad = padded(n), maxPad = padded(maxFamily_);
+    double* z = scratch;         // D2 x nPad: Y<xi'> (x) xi' (SoA)
+    double* ap = z + D2 * maxPad; // D2 x nPad: alpha_xi P_xi, then alpha_xi P_xi K_xi^-1 (variational)
+    const double* block;
     if (precomputed_) {
-        g = pairBlocks_.data() + pairOffset_[A];
-        gT = pairBlocksT_.data() + pairOffset_[A];
+        block = blocks_.data() + pairOffset_[A];
     } else {
-        double* block = ap + Dim * Dim * padded(maxFamily_);
-        double* blockT = block + static_cast<std::size_t>(padded(maxFamily_)) * maxFamily_ * Dim;
-        buildPairBlock(A, block);
-        transposeBlock(n, block, blockT);
-        g = block;
-        gT = blockT;
+        double* own = ap + D2 * maxPad;
+        buildPairBlock(A, own);
+        block = own;
     }
+    const double* wT = block;
+    const double* w = wT + static_cast<std::size_t>(n) * nPad;
+    const double* kinv = w + static_cast<std::size_t>(n) * nPad;
+    const double* xiRows = kinv + D2 * nPad;
     const Vec xA = x[A];
     for (int k = 0; k < n; ++k) {
         const Vec Y = x[families_.neighbours[o + k]] - xA;
-        for (int i = 0; i < Dim; ++i) y[i * n + k] = Y[i];
+        for (int i = 0; i < Dim; ++i)
+            for (int j = 0; j < Dim; ++j) z[(i * Dim + j) * nPad + k] = Y[i] * xiRows[j * nPad + k];
     }
     const bool variational = properties_.forceState == PeridynamicProperties::ForceState::variational;
-    if (variational) std::fill(ap, ap + Dim * Dim * nPad, 0.0);
+    if (variational) std::fill(ap, ap + D2 * nPad, 0.0);
     const int nq = state.nInternal;
-    for (int k0 = 0; k0 < n; k0 += lanes) {
-        // Eq. 13-14 for `lanes` bonds at once: F_xi(i, j) = sum_xi' Y_i<xi'> g_j(xi, xi'), the
+    for (int k0 = 0; k0 < n; k0 += passLanes) {
+        // Eq. 14 for `passLanes` bonds at once: N_xi(i, j) = sum_xi' W(xi, xi') Y_i<xi'> xi'_j, the
         // accumulators held in registers, each sum in the order of the family.
-        double acc[Dim * Dim][lanes] = {};
-        for (int k2 = 0; k2 < n; ++k2)
-            for (int j = 0; j < Dim; ++j) {
-                const double* __restrict gj = g + (k2 * Dim + j) * nPad + k0;
-                for (int i = 0; i < Dim; ++i) {
-                    const double yi = y[i * n + k2];
+        double acc[groups][D2][lanes] = {};
+        for (int k2 = 0; k2 < n; ++k2) {
+            const double* __restrict wk = wT + k2 * nPad + k0;
+            for (int ij = 0; ij < D2; ++ij) {
+                const double zk = z[ij * nPad + k2];
+                for (int h = 0; h < groups; ++h)
 #pragma omp simd
-                    for (int c = 0; c < lanes; ++c) acc[i * Dim + j][c] += yi * gj[c];
-                }
-            }
-        const int count = std::min(lanes, n - k0);
-        if constexpr (Dim == 2) {
-            if (update && variational) {
-                planeStrainLanes(o + k0, count, acc, state, ap + k0, nPad, inverted);
-                continue;
+                    for (int c = 0; c < lanes; ++c) acc[h][ij][c] += zk * wk[h * lanes + c];
             }
         }
-        for (int c = 0; c < count; ++c) {
-            const std::int64_t b = o + k0 + c;
-            Mat Fnew;
-            for (int i = 0; i < Dim; ++i)
-                for (int j = 0; j < Dim; ++j) Fnew(i, j) = acc[i * Dim + j][c];
-            if (!state.intact[b]) {
-                state.setDeformationGradient(b, Fnew);
-                t_[b].setZero();
-                continue;
-            }
-            Eigen::Matrix3d sigma = state.stressTensor(b);
-            if (update) {
-                hughesWingetUpdate<Dim>(state.deformationGradient(b), Fnew, *stressUpdate_, sigma, state.internal.data() + b * nq);
-                state.setStress(b, sigma);
-                sigma = state.stressTensor(b);
-            }
-            state.setDeformationGradient(b, Fnew);
-            const Mat P = firstPiolaKirchhoff(sigma, Fnew, inverted);
-            if (variational) {
+        // Eq. 13: F_xi = N_xi K_xi^-1, in place.
+        for (int h = 0; h < groups; ++h)
+#pragma omp simd
+            for (int c = 0; c < lanes; ++c) {
+                const int k = k0 + h * lanes + c;
+                double N[D2];
+                for (int ij = 0; ij < D2; ++ij) N[ij] = acc[h][ij][c];
                 for (int i = 0; i < Dim; ++i)
-                    for (int j = 0; j < Dim; ++j) ap[(i * Dim + j) * nPad + k0 + c] = alpha_[b] * P(i, j);
-            } else {
-                t_[b] = P * m_[b]; // eq. 10
+                    for (int j = 0; j < Dim; ++j) {
+                        double sum = 0.0;
+                        for (int l = 0; l < Dim; ++l) sum += N[i * Dim + l] * kinv[(l * Dim + j) * nPad + k];
+                        acc[h][i * Dim + j][c] = sum;
+                    }
+            }
+        for (int h = 0; h < groups && k0 + h * lanes < n; ++h) {
+            const int kh = k0 + h * lanes;
+            const int count = std::min(lanes, n - kh);
+            if constexpr (Dim == 2) {
+                if (update && variational) {
+                    planeStrainLanes(o + kh, count, acc[h], state, ap + kh, nPad, inverted);
+                    continue;
+                }
+            }
+            for (int c = 0; c < count; ++c) {
+                const std::int64_t b = o + kh + c;
+                Mat Fnew;
+                for (int i = 0; i < Dim; ++i)
+                    for (int j = 0; j < Dim; ++j) Fnew(i, j) = acc[h][i * Dim + j][c];
+                if (!state.intact[b]) {
+                    state.setDeformationGradient(b, Fnew);
+                    t_[b].setZero();
+                    continue;
+                }
+                Eigen::Matrix3d sigma = state.stressTensor(b);
+                if (update) {
+                    hughesWingetUpdate<Dim>(state.deformationGradient(b), Fnew, *stressUpdate_, sigma, state.internal.data() + b * nq);
+                    state.setStress(b, sigma);
+                    sigma = state.stressTensor(b);
+                }
+                state.setDeformationGradient(b, Fnew);
+                const Mat P = firstPiolaKirchhoff(sigma, Fnew, inverted);
+                if (variational) {
+                    for (int i = 0; i < Dim; ++i)
+                        for (int j = 0; j < Dim; ++j) ap[(i * Dim + j) * nPad + kh + c] = alpha_[b] * P(i, j);
+                } else {
+                    t_[b] = P * m_[b]; // eq. 10
+                }
             }
         }
     }
     if (!variational) return;
     // The force of A's stored energy V_A sum_xi alpha_xi W(F_xi) on its neighbour xi':
-    // t<xi'> = V_A sum_xi alpha_xi P_xi g(xi, xi') (dF_xi / dx_xi' = I (x) g(xi, xi')), for `lanes`
-    // neighbours xi' at once from the transposed block, summed over xi in the family's order.
-    for (int k0 = 0; k0 < n; k0 += lanes) {
-        double tl[Dim][lanes] = {};
-        for (int k = 0; k < n; ++k)
-            for (int j = 0; j < Dim; ++j) {
-                const double* __restrict gj = gT + (k * Dim + j) * nPad + k0;
-                for (int i = 0; i < Dim; ++i) {
-                    const double a = ap[(i * Dim + j) * nPad + k];
+    // dF_xi / dY<xi'> = W(xi, xi') (I (x) K_xi^-1 xi'), so
+    // t<xi'> = V_A [sum_xi W(xi, xi') Q_xi] xi' with Q_xi = alpha_xi P_xi K_xi^-1, for `passLanes`
+    // neighbours xi' at once, summed over xi in the family's order.
 #pragma omp simd
-                    for (int c = 0; c < lanes; ++c) tl[i][c] += a * gj[c];
-                }
+    for (int k = 0; k < nPad; ++k) {
+        double a[D2];
+        for (int ij = 0; ij < D2; ++ij) a[ij] = ap[ij * nPad + k];
+        for (int i = 0; i < Dim; ++i)
+            for (int j = 0; j < Dim; ++j) {
+                double sum = 0.0;
+                for (int l = 0; l < Dim; ++l) sum += a[i * Dim + l] * kinv[(l * Dim + j) * nPad + k];
+                ap[(i * Dim + j) * nPad + k] = sum;
             }
-        const int count = std::min(lanes, n - k0);
-        for (int c = 0; c < count; ++c)
-            for (int i = 0; i < Dim; ++i) t_[o + k0 + c][i] = volume_[A] * tl[i][c];
+    }
+    for (int k0 = 0; k0 < n; k0 += passLanes) {
+        double sum[groups][D2][lanes] = {};
+        for (int k = 0; k < n; ++k) {
+            const double* __restrict wk = w + k * nPad + k0;
+            for (int ij = 0; ij < D2; ++ij) {
+                const double q = ap[ij * nPad + k];
+                for (int h = 0; h < groups; ++h)
+#pragma omp simd
+                    for (int c = 0; c < lanes; ++c) sum[h][ij][c] += q * wk[h * lanes + c];
+            }
+        }
+        const int count = std::min(passLanes, n - k0);
+        for (int c = 0; c < count; ++c) {
+            const int k2 = k0 + c;
+            for (int i = 0; i < Dim; ++i) {
+                double t = 0.0;
+                for (int j = 0; j < Dim; ++j) t += sum[c / lanes][i * Dim + j][c % lanes] * xiRows[j * nPad + k2];
+                t_[o + k2][i] = volume_[A] * t;
+            }
+        }
     }
 }
 
@@ -382,39 +414,43 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
     batch.count = count;
     double Fn[4][lanes], Fo[4][lanes];
     const std::size_t st = state.stride;
+    // Lanes that are updated: intact bonds of this particle (not padding, not broken). A double
+    // flag (1 or 0), so that the selects below compare values as wide as the data and vectorise.
+    double live[lanes];
+    bool allLive = count == lanes;
+    for (int c = 0; c < lanes; ++c) {
+        live[c] = c < count && state.intact[b0 + c] ? 1.0 : 0.0;
+        allLive = allLive && live[c] != 0.0;
+    }
     // Structure of arrays: lanes past `count` read the next bonds (or the padding), never stored.
     for (int k = 0; k < 6; ++k) {
         const double* s = state.stress.data() + k * st + b0;
 #pragma omp simd
         for (int c = 0; c < lanes; ++c) batch.stress[k][c] = s[c];
     }
-    // F(i, j) at (i * 2 + j) * stride: xx, xy, yx, yy; Fo/Fn use the order xx, yx, xy, yy.
+    // F(i, j) at (i * 2 + j) * stride: xx, xy, yx, yy; Fo/Fn use the order xx, yx, xy, yy (acc is
+    // (i * 2 + j) like the state). Lanes that are not live get F = I before and after: a zero
+    // increment, so that the material computes something finite there.
     static constexpr int fromSoA[4] = {0, 2, 1, 3};
     for (int k = 0; k < 4; ++k) {
         const double* f = state.F.data() + fromSoA[k] * st + b0;
+        const double identity = (k == 0 || k == 3) ? 1.0 : 0.0;
 #pragma omp simd
-        for (int c = 0; c < lanes; ++c) Fo[k][c] = f[c];
+        for (int c = 0; c < lanes; ++c) {
+            const double old = f[c], current = acc[fromSoA[k]][c]; // loaded unconditionally: a select, not a branch
+            Fo[k][c] = live[c] != 0.0 ? old : identity;
+            Fn[k][c] = live[c] != 0.0 ? current : identity;
+        }
     }
-    // Broken bonds go through the material like padding lanes: F = I before and after (a zero
-    // increment) and internal variables in a scratch copy, so that nothing of theirs is updated.
+    // Broken bonds go through the material with their internal variables in a scratch copy, so
+    // that nothing of theirs is updated; padding lanes' q are never read.
     double brokenQ[lanes][maxInternalVariables];
     for (int c = 0; c < lanes; ++c) {
         const std::int64_t b = b0 + (c < count ? c : 0);
         batch.q[c] = state.internal.data() + b * state.nInternal;
-        if (c < count && !state.intact[b]) {
+        if (c < count && live[c] == 0.0) {
             std::copy(batch.q[c], batch.q[c] + state.nInternal, brokenQ[c]);
             batch.q[c] = brokenQ[c];
-        }
-    }
-    // acc is (i * 2 + j): xx, xy, yx, yy.
-    for (int c = 0; c < lanes; ++c) {
-        Fn[0][c] = acc[0][c];
-        Fn[1][c] = acc[2][c];
-        Fn[2][c] = acc[1][c];
-        Fn[3][c] = acc[3][c];
-        if (c >= count || !state.intact[b0 + c]) {
-            Fn[0][c] = Fn[3][c] = Fo[0][c] = Fo[3][c] = 1.0;
-            Fn[1][c] = Fn[2][c] = Fo[1][c] = Fo[2][c] = 0.0;
         }
     }
     int bad = 0;
@@ -447,24 +483,47 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
         bad |= (fxx * fyy - fxy * fyx > 0) ? 0 : 1;
     }
     stressUpdate_->integrate(batch);                                      // eq. 43-44
+    // P = sigma cof(F) (in-plane block), times the bond's energy share; zero where not live.
+    // (alpha_ has room for a vector past the last bond, as the state's rows.)
+    const double* alpha = alpha_.data() + b0;
+    double P[4][lanes];
+#pragma omp simd
+    for (int c = 0; c < lanes; ++c) {
+        const double fxx = Fn[0][c], fyx = Fn[1][c], fxy = Fn[2][c], fyy = Fn[3][c];
+        const double a = live[c] != 0.0 ? alpha[c] : 0.0;
+        const double sxx = batch.stress[0][c], sxy = batch.stress[1][c], syy = batch.stress[3][c];
+        P[0][c] = a * (sxx * fyy - sxy * fxy);  // P_xx
+        P[1][c] = a * (-sxx * fyx + sxy * fxx); // P_xy
+        P[2][c] = a * (sxy * fyy - syy * fxy);  // P_yx
+        P[3][c] = a * (-sxy * fyx + syy * fxx); // P_yy
+    }
+    for (int k = 0; k < 4; ++k)
+#pragma omp simd
+        for (int c = 0; c < count; ++c) ap[k * nPad + c] = P[k][c];
+    if (allLive) {
+        // Every lane stored: vector stores, no per-lane tests.
+        for (int k = 0; k < 4; ++k) {
+            double* f = state.F.data() + fromSoA[k] * st + b0;
+#pragma omp simd
+            for (int c = 0; c < lanes; ++c) f[c] = Fn[k][c];
+        }
+        for (int k = 0; k < 6; ++k) {
+            double* s = state.stress.data() + k * st + b0;
+#pragma omp simd
+            for (int c = 0; c < lanes; ++c) s[c] = batch.stress[k][c];
+        }
+        if (bad) inverted = true;
+        return;
+    }
     for (int c = 0; c < count; ++c) {
         const std::int64_t b = b0 + c;
-        if (!state.intact[b]) {
+        if (live[c] == 0.0) {
             t_[b].setZero();
-            for (int k = 0; k < 4; ++k) ap[k * nPad + c] = 0.0;
             continue;
         }
         for (int k = 0; k < 4; ++k) state.F[fromSoA[k] * st + b] = Fn[k][c];
         for (int k = 0; k < 6; ++k) state.stress[k * st + b] = batch.stress[k][c];
-        const double fxx = Fn[0][c], fyx = Fn[1][c], fxy = Fn[2][c], fyy = Fn[3][c];
-        if (bad && !(fxx * fyy - fxy * fyx > 0)) inverted = true;
-        // P = sigma cof(F) (in-plane block), times the bond's energy share.
-        const double a = alpha_[b];
-        const double sxx = batch.stress[0][c], sxy = batch.stress[1][c], syy = batch.stress[3][c];
-        ap[0 * nPad + c] = a * (sxx * fyy - sxy * fxy);  // P_xx
-        ap[1 * nPad + c] = a * (-sxx * fyx + sxy * fxx); // P_xy
-        ap[2 * nPad + c] = a * (sxy * fyy - syy * fxy);  // P_yx
-        ap[3 * nPad + c] = a * (-sxy * fyx + syy * fxx); // P_yy
+        if (bad && !(Fn[0][c] * Fn[3][c] - Fn[2][c] * Fn[1][c] > 0)) inverted = true;
     }
 }
 
@@ -483,8 +542,7 @@ template <int Dim> auto BondAssociatedModel<Dim>::forceDensity(std::size_t A) co
 
 template <int Dim> std::size_t BondAssociatedModel<Dim>::scratchSize() const
 {
-    return static_cast<std::size_t>(Dim * maxFamily_ + Dim * Dim * padded(maxFamily_) +
-                                    (precomputed_ ? 0 : 2 * padded(maxFamily_) * maxFamily_ * Dim));
+    return static_cast<std::size_t>(2 * Dim * Dim * padded(maxFamily_)) + (precomputed_ ? 0 : blockSize(maxFamily_));
 }
 
 template <int Dim>

@@ -4,16 +4,18 @@
 //
 // Reference configuration (computed once, contiguous, per particle A with n bonds):
 //   K_xi^-1 per bond, eq. 15 with the biased weights omega_xi(xi, xi') of eq. 12;
-//   the "pair block" g_{xi xi'} = omega_xi(xi, xi') V' K_xi^-1 xi'  (n x n x Dim doubles), so that
-//   F_xi = N_xi K_xi^-1 = sum_xi' Y<xi'> (x) g_{xi xi'} (eq. 13-14) is one stream of fused
-//   multiply-adds over the family in the time loop;
+//   the "pair block" of the weights W(xi, xi') = omega_xi(xi, xi') V' (n x n doubles, stored in
+//   both orders), K_xi^-1 and xi of the bonds, so that N_xi = sum_xi' W(xi, xi') Y<xi'> (x) xi'
+//   (eq. 14) is one stream of fused multiply-adds over the family in the time loop (one weight
+//   loaded per Dim^2 of them) and F_xi = N_xi K_xi^-1 (eq. 13);
 //   the force-state vector m_xi with T<xi> = P_xi m_xi (eq. 10; see PeridynamicProperties for the
 //   normalisation).
 // Time loop (computeForces): F_xi at the new positions, the Hughes-Winget stress update of every
 // bond from F_n to F_n+1 (constitutive/HughesWinget.hpp), P = J sigma F^-T, and the force states:
 //  - variational (default): the forces are minus the gradient of the stored energy
 //    sum_A V_A sum_xi alpha_xi W(F_xi) (alpha_xi = V_xi / sum V, work conjugate P_xi : dF_xi), so
-//    t_A<xi'> = V_A sum_xi alpha_xi P_xi g(xi, xi') and f_A V_A = sum_B (t_A<xi_AB> - t_B<xi_BA>).
+//    t_A<xi'> = V_A sum_xi alpha_xi P_xi dF_xi/dY<xi'> = V_A [sum_xi W(xi, xi') alpha_xi P_xi K_xi^-1] xi'
+//    and f_A V_A = sum_B (t_A<xi_AB> - t_B<xi_BA>).
 //    Energy is conserved and the stiffness symmetric;
 //  - bondStress: eq. 10 as printed, T<xi> = omega P_xi m_xi with only the bond's own stress, and
 //    f_A = sum_B (T_A<xi_AB> - T_B<xi_BA>) V_B (eq. 2). Its stiffness is not symmetric: an
@@ -51,7 +53,7 @@ public:
 
     bool pairsPrecomputed() const override { return precomputed_; }
     /// Bytes of the precomputed pair blocks (0 when computed on the fly).
-    std::size_t pairBytes() const override { return 2 * pairBlocks_.size() * sizeof(double); }
+    std::size_t pairBytes() const override { return blocks_.size() * sizeof(double); }
     std::size_t nPairs() const override { return nPairs_; }
     /// Distinct neighbourhood configurations (pair blocks) after sharing identical ones.
     std::size_t nUniqueBlocks() const override { return nUniqueBlocks_; }
@@ -94,12 +96,23 @@ public:
 private:
     using Base::material_, Base::stressUpdate_, Base::properties_, Base::X_, Base::volume_, Base::families_, Base::bondVolume_,
         Base::influence_, Base::maxFamily_, Base::gatherForces;
-    static constexpr int lanes = 8; // bonds updated together in the F_xi kernel
+    static constexpr int lanes = 8; // bonds updated together by the stress update (one vector)
+    // Bonds per pass of the two pair-block products, in vectors of `lanes`: where the CPU has 32
+    // vector registers (AVX-512), groups * Dim^2 independent accumulators (16 in 2D, 18 in 3D)
+    // keep both FMA units busy; with 16 registers one vector, as more would spill.
+#if defined(__AVX512F__)
+    static constexpr int groups = Dim == 2 ? 4 : 2;
+#else
+    static constexpr int groups = 1;
+#endif
+    static constexpr int passLanes = groups * lanes;
     static constexpr int maxInternalVariables = 16; // per bond, for the scratch copies of broken bonds
-    static int padded(int n) { return (n + lanes - 1) / lanes * lanes; }
+    static int padded(int n) { return (n + passLanes - 1) / passLanes * passLanes; }
     void computeShapeTensors(std::size_t A, const std::vector<std::uint8_t>& intact);
+    // Doubles of the pair block of a particle with n bonds: W in both orders (2 n nPad), K_xi^-1
+    // (Dim^2 nPad) and xi (Dim nPad), each row zero-padded to nPad.
+    static std::size_t blockSize(int n) { return static_cast<std::size_t>(2 * n + Dim * Dim + Dim) * padded(n); }
     void buildPairBlock(std::size_t A, double* block) const;
-    static void transposeBlock(int n, const double* g, double* gT);
     void bondForceStates(std::size_t A, const std::vector<Vec>& x, BondState<Dim>& state, bool update, double* scratch,
                          bool& inverted) const;
     void planeStrainLanes(std::int64_t b0, int count, const double (*acc)[lanes], BondState<Dim>& state, double* ap,
@@ -116,8 +129,7 @@ private:
     std::vector<std::int64_t> pairOffset_;  // per particle: start of its (possibly shared) block
     std::vector<std::size_t> blockOwner_;   // per particle: the particle whose block it uses
     std::size_t nUniqueBlocks_ = 0;
-    std::vector<double> pairBlocks_;
-    std::vector<double> pairBlocksT_;       // the same blocks transposed (k <-> k2), for the forces
+    std::vector<double> blocks_;            // the pair blocks (buildPairBlock)
     std::size_t nPairs_ = 0;
     std::vector<std::uint8_t> privateBlock_; // per particle: its block is its own (rebuilt after failure)
     std::vector<std::uint8_t> invertedFlag_;   // per particle, written by the thread that updates it
