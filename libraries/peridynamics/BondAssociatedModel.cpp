@@ -291,12 +291,17 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
     const double* w = wT + static_cast<std::size_t>(n) * nPad;
     const double* kinv = w + static_cast<std::size_t>(n) * nPad;
     const double* xiRows = kinv + D2 * nPad;
+    // The deformed bonds Y<xi'> (a gather), then their products with xi' as vectors.
     const Vec xA = x[A];
+    double* y = ap; // Dim x n, free until the stresses are computed
     for (int k = 0; k < n; ++k) {
         const Vec Y = x[families_.neighbours[o + k]] - xA;
-        for (int i = 0; i < Dim; ++i)
-            for (int j = 0; j < Dim; ++j) z[(i * Dim + j) * nPad + k] = Y[i] * xiRows[j * nPad + k];
+        for (int i = 0; i < Dim; ++i) y[i * n + k] = Y[i];
     }
+    for (int i = 0; i < Dim; ++i)
+        for (int j = 0; j < Dim; ++j)
+#pragma omp simd
+            for (int k = 0; k < n; ++k) z[(i * Dim + j) * nPad + k] = y[i * n + k] * xiRows[j * nPad + k];
     const bool variational = properties_.forceState == PeridynamicProperties::ForceState::variational;
     if (variational) std::fill(ap, ap + D2 * nPad, 0.0);
     const int nq = state.nInternal;
@@ -390,14 +395,19 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
                     for (int c = 0; c < lanes; ++c) sum[h][ij][c] += q * wk[h * lanes + c];
             }
         }
-        const int count = std::min(passLanes, n - k0);
-        for (int c = 0; c < count; ++c) {
-            const int k2 = k0 + c;
-            for (int i = 0; i < Dim; ++i) {
-                double t = 0.0;
-                for (int j = 0; j < Dim; ++j) t += sum[c / lanes][i * Dim + j][c % lanes] * xiRows[j * nPad + k2];
-                t_[o + k2][i] = volume_[A] * t;
-            }
+        for (int h = 0; h < groups && k0 + h * lanes < n; ++h) {
+            const int kh = k0 + h * lanes;
+            double t[Dim][lanes];
+#pragma omp simd
+            for (int c = 0; c < lanes; ++c)
+                for (int i = 0; i < Dim; ++i) {
+                    double ti = 0.0;
+                    for (int j = 0; j < Dim; ++j) ti += sum[h][i * Dim + j][c] * xiRows[j * nPad + kh + c];
+                    t[i][c] = volume_[A] * ti;
+                }
+            const int count = std::min(lanes, n - kh);
+            for (int c = 0; c < count; ++c)
+                for (int i = 0; i < Dim; ++i) t_[o + kh + c][i] = t[i][c];
         }
     }
 }

@@ -165,6 +165,14 @@ int main(int argc, char** argv)
         args.addOption("material", "NAME", "linearElastic (default), druckerPrager or druckerPragerSoftening");
         args.parse(argc, argv);
         args.printBanner(std::cout);
+        // Figures depend on the vector instructions the build targets (PERISLIDE_ARCH in CMake).
+#if defined(__AVX512F__)
+        std::cout << "built for   : AVX-512\n\n";
+#elif defined(__AVX2__)
+        std::cout << "built for   : AVX2\n\n";
+#else
+        std::cout << "built for   : the compiler's generic target (no AVX2)\n\n";
+#endif
         materialName = args.optionOrDefault("material", "linearElastic");
         if (materialName != "linearElastic" && materialName != "druckerPrager" && materialName != "druckerPragerSoftening")
             throw Error("pdBenchmark: -material must be linearElastic, druckerPrager or druckerPragerSoftening, got '" +
