@@ -2,9 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <sstream>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 namespace periSlide {
 
@@ -137,6 +143,7 @@ DruckerPrager::DruckerPrager(const Parameters& p) : par_(p)
     K_ = p.E / (3.0 * (1.0 - 2.0 * p.nu));
     mu_ = p.E / (2.0 * (1.0 + p.nu));
     lambda_ = K_ - 2.0 * mu_ / 3.0;
+    initialiseInternalVariables(paddingState_.data());
 }
 
 namespace {
@@ -292,50 +299,123 @@ void DruckerPrager::correct(const Eigen::Matrix3d& trial, double cN, double phiN
     q[dilationAngle] = psi;
 }
 
+namespace {
+// The batched update works on eight lanes at a time as one value: GCC/Clang vector extensions, so
+// that each operation below is one SIMD instruction (one AVX-512 register, or pieces of narrower
+// registers on other targets) whatever the auto-vectoriser decides. (Written as loops over lanes,
+// GCC 12 vectorised the arithmetic but left the loads of q through the lanes' pointers and the
+// square roots (std::sqrt's errno) scalar, and passed the lanes between scalar and vector loops
+// through memory, where every vector load of eight scalar stores waits for them to retire; with the
+// cache misses on q that was about 20 ns a bond on the slope benchmark.)
+constexpr int batchLanes = ConstitutiveModel::lanes;
+using Lanes = double __attribute__((vector_size(batchLanes * sizeof(double))));
+using LaneMask = decltype(Lanes{} < Lanes{}); // 64-bit integer lanes, all bits set: true
+
+Lanes splat(double x) { return Lanes{} + x; }
+Lanes load(const double* x)
+{
+    Lanes v;
+    std::memcpy(&v, x, sizeof v);
+    return v;
+}
+void store(const Lanes& v, double* x) { std::memcpy(x, &v, sizeof v); }
+Lanes absolute(Lanes x) { return (Lanes)((LaneMask)x & 0x7fffffffffffffffLL); } // clears the sign bit
+/// Lane-wise x ? a : b with an explicit mask (the vector ?: of GCC's C++).
+Lanes select(LaneMask m, Lanes a, Lanes b) { return m ? a : b; }
+bool anyLane(LaneMask m)
+{
+    long long bits = 0;
+    for (int l = 0; l < batchLanes; ++l) bits |= m[l];
+    return bits != 0;
+}
+/// The correctly rounded square root of every lane (the same as std::sqrt, without its errno).
+Lanes squareRoot(Lanes x)
+{
+#if defined(__AVX512F__)
+    static_assert(batchLanes == 8);
+    __m512d r;
+    std::memcpy(&r, &x, sizeof r);
+    r = _mm512_mask_sqrt_pd(r, 0xff, r); // (masked form: see gather())
+    std::memcpy(&x, &r, sizeof r);
+#else
+    for (int l = 0; l < batchLanes; ++l) x[l] = __builtin_sqrt(x[l]) ; // (scalar; -fno-math-errno not assumed)
+#endif
+    return x;
+}
+/// The lanes' q pointers, as integers (kept in a vector register: no round trip through memory).
+using Addresses = std::uint64_t __attribute__((vector_size(batchLanes * sizeof(std::uint64_t))));
+static_assert(sizeof(double*) == sizeof(std::uint64_t));
+/// Lane l = q[l][index].
+Lanes gather(Addresses q, int index)
+{
+#if defined(__AVX512F__)
+    static_assert(batchLanes == 8);
+    __m512i addresses;
+    std::memcpy(&addresses, &q, sizeof addresses);
+    // (The masked form: the plain _mm512_i64gather_pd trips GCC 12's -Wuninitialized in its own header.)
+    const __m512i at = _mm512_add_epi64(addresses, _mm512_set1_epi64(index * sizeof(double)));
+    const __m512d v = _mm512_mask_i64gather_pd(_mm512_setzero_pd(), 0xff, at, nullptr, 1);
+    Lanes r;
+    std::memcpy(&r, &v, sizeof r);
+    return r;
+#else
+    Lanes r;
+    for (int l = 0; l < batchLanes; ++l) r[l] = reinterpret_cast<const double*>(q[l])[index];
+    return r;
+#endif
+}
+/// evolve(x0, H, residual, epsBar).value, lane-wise, with the same expressions (bit-identical).
+Lanes evolved(Lanes x0, double H, double residual, Lanes epsBar)
+{
+    if (H == 0) return x0;
+    const Lanes x = x0 + H * epsBar;
+    const Lanes r = splat(residual);
+    if (H < 0) {
+        const Lanes bound = select(x0 < r, x0, r); // std::min(residual, x0)
+        return select(x > bound, x, bound);
+    }
+    const Lanes bound = select(r < x0, x0, r); // std::max(residual, x0)
+    return select(x < bound, x, bound);
+}
+} // namespace
+
 void DruckerPrager::integrate(Batch& b) const
 {
     constexpr int L = lanes;
+    static_assert(L == batchLanes);
     const int count = b.count;
-    // Gather the strength state; padding lanes (past count) take the dictionary's values, so that the
-    // vector loop below computes something finite there without reading their q pointers.
-    double c0[L], phi0[L], psi0[L], epsBar[L];
-    for (int l = 0; l < L; ++l) {
-        if (l < count) {
-            const double* q = b.q[l];
-            c0[l] = q[initialCohesion];
-            phi0[l] = q[initialFrictionAngle];
-            psi0[l] = q[initialDilationAngle];
-            epsBar[l] = q[equivalentPlasticStrain];
-        } else {
-            c0[l] = par_.cohesion;
-            phi0[l] = par_.frictionAngle;
-            psi0[l] = par_.dilationAngle;
-            epsBar[l] = 0.0;
-        }
+    // The q pointers of the lanes; padding lanes (past count) read the dictionary's initial state
+    // (paddingState_), so that all lanes compute something finite without reading their own pointers.
+    static_assert(L == 8, "the lane indices below");
+    const LaneMask laneIndex = {0, 1, 2, 3, 4, 5, 6, 7};
+    const LaneMask active = laneIndex < count;
+    Addresses qOf;
+    std::memcpy(&qOf, b.q, sizeof qOf);
+    qOf = active ? qOf : Addresses{} + reinterpret_cast<std::uint64_t>(paddingState_.data());
+    // The solver stores the bonds' internal variables one after the other and calls this for
+    // consecutive bonds: fetch the next batch's variables now, so that their cache misses overlap
+    // with this batch's work. (A guess about the caller: a prefetch never faults; a wrong one only
+    // costs its bandwidth.)
+    if (count > 0) {
+        const char* next = reinterpret_cast<const char*>(b.q[count - 1] + nVariables);
+        for (int line = 0; line < (L * nVariables * int(sizeof(double)) + 63) / 64 + 1; ++line)
+            __builtin_prefetch(next + 64 * line, 1);
     }
+    const Lanes c0 = gather(qOf, initialCohesion), phi0 = gather(qOf, initialFrictionAngle),
+                psi0 = gather(qOf, initialDilationAngle), epsBar = gather(qOf, equivalentPlasticStrain);
 
     // strengthAt for every lane (the same expressions as evolve(): a bit-identical strength), and the
     // coefficients A, B of phi where phi is one of the two cached angles (what coefficients() does).
-    const double Hc = par_.Hc, Hphi = par_.Hphi, Hpsi = par_.Hpsi;
-    const double rc = par_.residualCohesion, rphi = par_.residualFrictionAngle, rpsi = par_.residualDilationAngle;
     const double phiDict = par_.frictionAngle, psiDict = par_.dilationAngle;
     const Coefficients atPhi0 = phi0Coefficients_, atPsi0 = psi0Coefficients_;
-    double cN[L], phiN[L], psiN[L], A[L], B[L];
-    int needsTrig = 0;
-#pragma omp simd reduction(| : needsTrig)
-    for (int l = 0; l < L; ++l) {
-        const double e = epsBar[l];
-        cN[l] = evolve(c0[l], Hc, rc, e).value;
-        const double phi = evolve(phi0[l], Hphi, rphi, e).value;
-        const double psi = evolve(psi0[l], Hpsi, rpsi, e).value;
-        phiN[l] = phi;
-        psiN[l] = phi < psi ? phi : psi; // std::min(psi, phi)
-        const bool isPhi0 = phi == phiDict, isPsi0 = !isPhi0 && phi == psiDict;
-        A[l] = isPhi0 ? atPhi0.A : (isPsi0 ? atPsi0.A : 0.0);
-        B[l] = isPhi0 ? atPhi0.B : (isPsi0 ? atPsi0.B : 0.0);
-        needsTrig |= (isPhi0 || isPsi0) ? 0 : 1;
-    }
-    if (needsTrig)
+    const Lanes cN = evolved(c0, par_.Hc, par_.residualCohesion, epsBar);
+    const Lanes phiN = evolved(phi0, par_.Hphi, par_.residualFrictionAngle, epsBar);
+    const Lanes psiUnclamped = evolved(psi0, par_.Hpsi, par_.residualDilationAngle, epsBar);
+    const Lanes psiN = select(phiN < psiUnclamped, phiN, psiUnclamped); // std::min(psi, phi)
+    const LaneMask isPhi0 = phiN == phiDict, isPsi0 = ~isPhi0 & (phiN == psiDict);
+    Lanes A = select(isPhi0, splat(atPhi0.A), select(isPsi0, splat(atPsi0.A), splat(0.0)));
+    Lanes B = select(isPhi0, splat(atPhi0.B), select(isPsi0, splat(atPsi0.B), splat(0.0)));
+    if (anyLane(~(isPhi0 | isPsi0)))
         for (int l = 0; l < count; ++l)
             if (phiN[l] != phiDict && phiN[l] != psiDict) {
                 const Coefficients k = coefficients(phiN[l]);
@@ -356,113 +436,87 @@ void DruckerPrager::integrate(Batch& b) const
     // bit-identical; epsBar gets ||s_tr|| / 2 mu with ||s_tr|| summed in another order). Returns to the
     // cut-off, and every return with hardening, are the scalar code's.
     const double twoMu = 2.0 * mu_, lambda = lambda_, K = K_, cutoff = par_.tensionCutoff;
-    const bool closedFormCone = Hc == 0.0 && Hphi == 0.0 && Hpsi == 0.0;
+    const bool closedFormCone = par_.Hc == 0.0 && par_.Hphi == 0.0 && par_.Hpsi == 0.0;
     constexpr double margin = 1e-12;
-    enum Kind : int { scalar = 0, elasticLane = 1, coneLane = 2, apexLane = 3 };
-    double t[6][L], dgammaPlastic[L];
-    int kind[L];
-    // Three loops: the trial stress and ||s_tr||^2 (no control flow, no sqrt, whose errno setting
-    // stops the vectoriser: GCC vectorises it), the square roots, then the decisions and the
-    // closed-form returns as selects (written branch-free; GCC 12 still compiles this one as scalar
-    // code, without calls or Eigen temporaries).
-    double p[L], squaredNorm[L], sNorm[L];
-#pragma omp simd
-    for (int l = 0; l < L; ++l) {
-        const double exx = b.strainIncrement[0][l], eyy = b.strainIncrement[3][l], ezz = b.strainIncrement[5][l];
-        const double trace = exx + (eyy + ezz);
-        for (int k = 0; k < 6; ++k) t[k][l] = b.stress[k][l] + twoMu * b.strainIncrement[k][l];
-        t[0][l] += lambda * trace;
-        t[3][l] += lambda * trace;
-        t[5][l] += lambda * trace;
-        const double pl = (t[0][l] + t[3][l] + t[5][l]) / 3.0;
-        const double sxx = t[0][l] - pl, syy = t[3][l] - pl, szz = t[5][l] - pl;
-        p[l] = pl;
-        squaredNorm[l] =
-            sxx * sxx + syy * syy + szz * szz + 2.0 * (t[1][l] * t[1][l] + t[2][l] * t[2][l] + t[4][l] * t[4][l]);
+    // xx xy xz yy yz zz, as in the Batch.
+    Lanes t[6];
+    {
+        const Lanes exx = load(b.strainIncrement[0]), eyy = load(b.strainIncrement[3]), ezz = load(b.strainIncrement[5]);
+        const Lanes trace = exx + (eyy + ezz);
+        for (int k = 0; k < 6; ++k) t[k] = load(b.stress[k]) + twoMu * load(b.strainIncrement[k]);
+        t[0] += lambda * trace;
+        t[3] += lambda * trace;
+        t[5] += lambda * trace;
     }
-    for (int l = 0; l < L; ++l) sNorm[l] = std::sqrt(squaredNorm[l]);
-    int anyScalar = 0;
-    if (!closedFormCone) {
-        // With hardening only the elastic check: every return is the scalar code's.
-#pragma omp simd reduction(| : anyScalar)
-        for (int l = 0; l < L; ++l) {
-            const double pl = p[l], sN = sNorm[l];
-            const double diagonal = std::abs(t[0][l]) + std::abs(t[3][l]) + std::abs(t[5][l]);
-            const double Ac = A[l] * cN[l], Bp = B[l] * pl;
-            const double scale = sN + std::abs(Ac) + std::abs(Bp) + diagonal;
-            const bool elasticOk = (sN - (Ac - Bp) + margin * scale <= 0.0) & (pl + margin * diagonal <= cutoff);
-            kind[l] = elasticLane * int(elasticOk);
-            anyScalar |= 1 - int(elasticOk);
-        }
-    }
-    // Without hardening the check and the closed-form returns (no iterations with hardening: done above).
-#pragma omp simd reduction(| : anyScalar)
-    for (int l = 0; l < (closedFormCone ? L : 0); ++l) {
-        const double pl = p[l], sN = sNorm[l];
-        const double diagonal = std::abs(t[0][l]) + std::abs(t[3][l]) + std::abs(t[5][l]);
-        const double Ac = A[l] * cN[l], Bp = B[l] * pl;
-        const double fTrial = sN - (Ac - Bp);
-        const double scale = sN + std::abs(Ac) + std::abs(Bp) + diagonal;
-        // (& and | rather than && and ||: no short-circuit branches.)
-        const bool elasticOk = (fTrial + margin * scale <= 0.0) & (pl + margin * diagonal <= cutoff);
+    const Lanes txx = t[0], txy = t[1], txz = t[2], tyy = t[3], tyz = t[4], tzz = t[5];
+    const Lanes pl = (txx + tyy + tzz) / 3.0;
+    const Lanes sxx = txx - pl, syy = tyy - pl, szz = tzz - pl;
+    const Lanes sN = squareRoot(sxx * sxx + syy * syy + szz * szz + 2.0 * (txy * txy + txz * txz + tyz * tyz));
 
-        // The closed-form cone return (psi's B from the cached coefficients, as coefficients() gives it).
-        const double psi = psiN[l];
-        const bool psiCached = (psi == phiDict) | (psi == psiDict);
-        const double Bpsi = psi == phiDict ? atPhi0.B : atPsi0.B;
-        const double dgammaApex = sN / twoMu;
-        const double apexTerm = B[l] * K * Bpsi * dgammaApex;
-        const double rApex = sN - twoMu * dgammaApex - (Ac - B[l] * (pl - K * Bpsi * dgammaApex));
-        const double dgamma = fTrial / (twoMu + B[l] * K * Bpsi);
-        const double pReturned = pl - dgamma * K * Bpsi;
-        const bool plastic = closedFormCone & psiCached & (fTrial - margin * scale > 0.0);
-        const bool coneOk = plastic & (sN > 0.0) & (rApex + margin * (scale + std::abs(apexTerm)) < 0.0) &
-                            (pReturned + margin * (diagonal + std::abs(pReturned)) <= cutoff);
-        // Beyond the apex (the scalar code's test r(dgamma_apex) > 0; B > 0 there): p = A c / B, s = 0.
-        const double pApex = Ac / (B[l] > 0.0 ? B[l] : 1.0);
-        const bool apexOk = plastic & (B[l] > 0.0) & (rApex - margin * (scale + std::abs(apexTerm)) > 0.0) &
-                            (pApex + margin * std::abs(pApex) <= cutoff);
-        const double factor = 1.0 - dgamma * twoMu / (sN > 0.0 ? sN : 1.0); // eq. 35
-        // Every candidate computed, then selected.
-        const double txx = t[0][l], tyy = t[3][l], tzz = t[5][l], txy = t[1][l], txz = t[2][l], tyz = t[4][l];
-        const double cxx = factor * (txx - pl) + pReturned, cyy = factor * (tyy - pl) + pReturned,
-                     czz = factor * (tzz - pl) + pReturned, cxy = factor * txy, cxz = factor * txz, cyz = factor * tyz;
-        t[0][l] = coneOk ? cxx : (apexOk ? pApex : txx);
-        t[3][l] = coneOk ? cyy : (apexOk ? pApex : tyy);
-        t[5][l] = coneOk ? czz : (apexOk ? pApex : tzz);
-        t[1][l] = coneOk ? cxy : (apexOk ? 0.0 : txy);
-        t[2][l] = coneOk ? cxz : (apexOk ? 0.0 : txz);
-        t[4][l] = coneOk ? cyz : (apexOk ? 0.0 : tyz);
-        dgammaPlastic[l] = coneOk ? dgamma : (apexOk ? dgammaApex : 0.0);
-        // (The three are exclusive: f > 0 or not, beyond the apex or not.)
-        kind[l] = elasticLane * int(elasticOk) + coneLane * int(coneOk) + apexLane * int(apexOk);
-        anyScalar |= 1 - int(elasticOk | coneOk | apexOk);
+    const Lanes diagonal = absolute(txx) + absolute(tyy) + absolute(tzz);
+    const Lanes Ac = A * cN, Bp = B * pl;
+    const Lanes fTrial = sN - (Ac - Bp);
+    const Lanes scale = sN + absolute(Ac) + absolute(Bp) + diagonal;
+    const LaneMask elasticOk = (fTrial + margin * scale <= 0.0) & (pl + margin * diagonal <= cutoff);
+
+    // The closed-form cone return (psi's B from the cached coefficients, as coefficients() gives it).
+    const LaneMask psiIsPhi0 = psiN == phiDict;
+    const LaneMask psiCached = psiIsPhi0 | (psiN == psiDict);
+    const Lanes Bpsi = select(psiIsPhi0, splat(atPhi0.B), splat(atPsi0.B));
+    const Lanes dgammaApex = sN / twoMu;
+    const Lanes apexTerm = B * K * Bpsi * dgammaApex;
+    const Lanes rApex = sN - twoMu * dgammaApex - (Ac - B * (pl - K * Bpsi * dgammaApex));
+    const Lanes dgamma = fTrial / (twoMu + B * K * Bpsi);
+    const Lanes pReturned = pl - dgamma * K * Bpsi;
+    const LaneMask plastic = (closedFormCone ? ~LaneMask{} : LaneMask{}) & psiCached & (fTrial - margin * scale > 0.0);
+    const Lanes apexMargin = margin * (scale + absolute(apexTerm));
+    const LaneMask coneOk = plastic & (sN > 0.0) & (rApex + apexMargin < 0.0) &
+                            (pReturned + margin * (diagonal + absolute(pReturned)) <= cutoff);
+    // Beyond the apex (the scalar code's test r(dgamma_apex) > 0; B > 0 there): p = A c / B, s = 0.
+    const Lanes pApex = Ac / select(B > 0.0, B, splat(1.0));
+    const LaneMask apexOk = plastic & (B > 0.0) & (rApex - apexMargin > 0.0) & (pApex + margin * absolute(pApex) <= cutoff);
+    const Lanes factor = 1.0 - dgamma * twoMu / select(sN > 0.0, sN, splat(1.0)); // eq. 35
+    // (The three are exclusive: f > 0 or not, beyond the apex or not.)
+    const Lanes zero = splat(0.0);
+    store(select(coneOk, factor * sxx + pReturned, select(apexOk, pApex, txx)), b.stress[0]);
+    store(select(coneOk, factor * syy + pReturned, select(apexOk, pApex, tyy)), b.stress[3]);
+    store(select(coneOk, factor * szz + pReturned, select(apexOk, pApex, tzz)), b.stress[5]);
+    store(select(coneOk, factor * txy, select(apexOk, zero, txy)), b.stress[1]);
+    store(select(coneOk, factor * txz, select(apexOk, zero, txz)), b.stress[2]);
+    store(select(coneOk, factor * tyz, select(apexOk, zero, tyz)), b.stress[4]);
+    const LaneMask returned = coneOk | apexOk;
+    const LaneMask scalarLane = ~(elasticOk | returned) & active; // (padding lanes: never)
+
+    // The strength the scalar code stores (without hardening a return leaves it unchanged), for all
+    // lanes: the lanes left to the scalar code keep their epsBar here (correct() below reads it) and
+    // get their c, phi, psi from correct().
+    {
+        double eps[L], c[L], phi[L], psi[L];
+        store(select(returned, epsBar + sqrtTwoThirds * select(coneOk, dgamma, dgammaApex), epsBar), eps);
+        store(cN, c);
+        store(phiN, phi);
+        store(psiN, psi);
+        for (int l = 0; l < count; ++l) {
+            double* q = b.q[l];
+            q[equivalentPlasticStrain] = eps[l];
+            q[cohesion] = c[l];
+            q[frictionAngle] = phi[l];
+            q[dilationAngle] = psi[l];
+        }
     }
 
     // The remaining lanes (cut-off, hardening, or within the margins): the scalar integrate() from
     // its trial stress on, with the strength computed above (no second strengthAt, no second trigonometry).
-    if (anyScalar) {
+    if (anyLane(scalarLane)) {
         static constexpr int row[6] = {0, 0, 0, 1, 1, 2}, col[6] = {0, 1, 2, 1, 2, 2};
         for (int l = 0; l < count; ++l) {
-            if (kind[l] != scalar) continue;
+            if (!scalarLane[l]) continue;
             // t holds this lane's trial stress, bit-identical to the scalar integrate()'s.
             Eigen::Matrix3d trial, sigma;
             for (int k = 0; k < 6; ++k) trial(row[k], col[k]) = trial(col[k], row[k]) = t[k][l];
             correct(trial, cN[l], phiN[l], psiN[l], Coefficients{A[l], B[l]}, sigma, b.q[l]);
-            for (int k = 0; k < 6; ++k) t[k][l] = sigma(row[k], col[k]); // symmetric: the scalar return keeps it so
+            for (int k = 0; k < 6; ++k) b.stress[k][l] = sigma(row[k], col[k]); // symmetric: the scalar return keeps it so
         }
-    }
-#pragma omp simd
-    for (int l = 0; l < L; ++l)
-        for (int k = 0; k < 6; ++k) b.stress[k][l] = t[k][l];
-    // The strength the scalar code stores (without hardening a return leaves it unchanged).
-    for (int l = 0; l < count; ++l) {
-        if (kind[l] == scalar) continue;
-        double* q = b.q[l];
-        if (kind[l] != elasticLane) q[equivalentPlasticStrain] = epsBar[l] + sqrtTwoThirds * dgammaPlastic[l];
-        q[cohesion] = cN[l];
-        q[frictionAngle] = phiN[l];
-        q[dilationAngle] = psiN[l];
     }
 }
 

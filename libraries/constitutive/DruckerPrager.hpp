@@ -174,18 +174,20 @@ public:
     /// (The using-declaration keeps any other overload of the base, e.g. a batched one, visible.)
     using ConstitutiveModel::integrate;
     void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, double* q) const override;
-    /// The same update for up to `lanes` bonds (the vectorised 2D kernel), in plain arrays: the
-    /// strength of each bond, the elastic predictor and ||s_tr|| in loops the compiler vectorises,
-    /// then the yield / cut-off check and, without hardening (Hc = Hphi = Hpsi = 0), the closed-form
-    /// return to the cone or to its apex. The other lanes (cut-off returns, any return with
+    /// The same update for up to `lanes` bonds (the vectorised 2D kernel), all lanes at once in
+    /// SIMD registers (GCC vector extensions; AVX-512 gathers of the internal variables where the
+    /// target has them): the strength of each bond, the elastic predictor, ||s_tr||, the yield /
+    /// cut-off check and, without hardening (Hc = Hphi = Hpsi = 0), the closed-form return to the
+    /// cone or to its apex, selected lane by lane. The other lanes (cut-off returns, any return with
     /// hardening, lanes within round-off of a surface) go through the scalar integrate() above.
-    /// Elastic lanes are bit-identical to the scalar integrate() (its operations in its order; ISO
-    /// C++ mode, no FMA contraction), so are all lanes of a model with hardening; cone and apex
-    /// returns without hardening agree with it to round-off (about 1e-15 of the stresses: the scalar
-    /// Newton iteration stops at |f| <= 8 eps, and ||s|| is summed in another order). Trigonometry
-    /// only for bonds whose friction angle differs from the dictionary's phi0 and psi0 (a
-    /// per-particle friction field, or softening of phi). Lanes past `count` are never read through
-    /// their q pointers, nor written.
+    /// Elastic lanes are bit-identical to the scalar integrate() (its operations in its order; the
+    /// library is compiled with -ffp-contract=off: no FMA fusion), so are all lanes of a model with
+    /// hardening; cone and apex returns without hardening agree with it to round-off (about 1e-15
+    /// of the stresses: the scalar Newton iteration stops at |f| <= 8 eps, and ||s|| is summed in
+    /// another order). Trigonometry only for bonds whose friction angle differs from the
+    /// dictionary's phi0 and psi0 (a per-particle friction field, or softening of phi). Lanes past
+    /// `count` are never read through their q pointers, nor written. (It prefetches the memory that
+    /// follows the last lane's variables: the solver's next batch.)
     void integrate(Batch& batch) const override;
 
     /// Eq. 18 at the bond's current strength, strengthAt(q, q[equivalentPlasticStrain]).
@@ -221,6 +223,8 @@ private:
     Parameters par_;
     Coefficients phi0Coefficients_{}, psi0Coefficients_{};
     double K_, mu_, lambda_;
+    /// What the batched update reads for lanes past `count` (the dictionary's initial state).
+    std::array<double, nVariables> paddingState_{};
 };
 
 } // namespace periSlide
