@@ -99,6 +99,7 @@ TEST(RunoutHistory, WritesTheTableTheSummaryAndTheFigure)
     while (std::getline(dat, line))
         if (!line.empty() && line[0] != '#') ++rows;
     EXPECT_EQ(rows, 3);
-    if (gnuplotAvailable())
+    if (gnuplotAvailable()) {
         EXPECT_GT(std::filesystem::file_size(c.postProcessing("runout") / "runout.png"), 1000u) << log.str();
+    }
 }
