@@ -35,7 +35,7 @@ find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 # are: twice the bonds per pass of the pair-block products): by default the build targets the build
 # host's CPU, as GROMACS and LAMMPS builds do. For cluster nodes that differ from the build host,
 # name their architecture (-DPERISLIDE_ARCH=x86-64-v3, znver4, ...), or give an empty value for the
-# compiler's generic target (portable, about 1.5 times slower in the time loop).
+# compiler's generic target (portable: the slope benchmark is 2 to 3 times slower there).
 set(PERISLIDE_ARCH "native" CACHE STRING "-march= of the build (native: the build host's CPU; empty: the compiler's generic target)")
 if(PERISLIDE_ARCH)
   include(CheckCXXCompilerFlag)

@@ -6,7 +6,8 @@
 //
 // What must agree, and why:
 //   - elastic lanes: bit-identical stress and internal variables (the batch repeats the scalar
-//     elastic predictor's operations in its order; ISO C++ mode, so no FMA contraction);
+//     elastic predictor's operations in its order; the constitutive library is built with
+//     -ffp-contract=off, so no FMA fusion);
 //   - models with hardening or softening: every lane bit-identical (yielding lanes ARE the scalar
 //     code);
 //   - models without hardening: the returns to the cone and the apex are closed forms in the batch.
