@@ -10,6 +10,9 @@
 // softening of c and phi, so that yielded bonds take the trigonometric path). The loading is gravity
 // switched on at rest with a fixed base, so with Drucker-Prager part of the slope yields: the share of
 // bonds with plastic strain at the end is printed beside the figures.
+// It also measures the core's peak rate of double-precision fused multiply-adds and prints what the
+// two pair-block products of a step (N_xi of eq. 14 and the forces, its transpose: 2 Dim^2 FMAs per
+// bond pair) would take at that rate: the floor of the step time on this machine.
 
 #include "constitutive/DruckerPrager.hpp"
 #include "constitutive/LinearElastic.hpp"
@@ -18,6 +21,10 @@
 #include "peridynamics/ExplicitSolver.hpp"
 
 #include <omp.h>
+
+#if defined(__AVX512F__) || defined(__FMA__)
+#include <immintrin.h>
+#endif
 
 #include <chrono>
 #include <ctime>
@@ -98,6 +105,45 @@ template <int Dim> double yieldedShare(const ExplicitSolver<Dim>& solver)
     return static_cast<double>(n) / static_cast<double>(bonds.nBonds);
 }
 
+/// Double-precision fused multiply-adds per second on one core: 16 independent chains of the
+/// widest vector the build targets (the register blocking of the pair products), so that neither
+/// the latency of one FMA nor memory limits it.
+double peakFmaPerSecond()
+{
+    constexpr int chains = 16;
+    constexpr long iterations = 20'000'000;
+#if defined(__AVX512F__)
+    using Vector = __m512d;
+    constexpr int width = 8;
+    auto broadcast = [](double v) { return _mm512_set1_pd(v); };
+    auto fma = [](Vector x, Vector y, Vector z) { return _mm512_fmadd_pd(x, y, z); };
+    auto first = [](Vector v) { return _mm512_cvtsd_f64(v); };
+#elif defined(__FMA__)
+    using Vector = __m256d;
+    constexpr int width = 4;
+    auto broadcast = [](double v) { return _mm256_set1_pd(v); };
+    auto fma = [](Vector x, Vector y, Vector z) { return _mm256_fmadd_pd(x, y, z); };
+    auto first = [](Vector v) { return _mm256_cvtsd_f64(v); };
+#else
+    using Vector = double;
+    constexpr int width = 1;
+    auto broadcast = [](double v) { return v; };
+    auto fma = [](Vector x, Vector y, Vector z) { return x * y + z; };
+    auto first = [](Vector v) { return v; };
+#endif
+    Vector acc[chains];
+    for (int i = 0; i < chains; ++i) acc[i] = broadcast(1e-3 * i);
+    const Vector a = broadcast(0.999999), b = broadcast(1e-7);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long k = 0; k < iterations; ++k)
+        for (int i = 0; i < chains; ++i) acc[i] = fma(acc[i], a, b);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double sum = 0; // used, so that the loop is not optimised away
+    for (int i = 0; i < chains; ++i) sum += first(acc[i]);
+    if (!(sum > 0)) throw Error("pdBenchmark: the FMA peak loop lost its values");
+    return static_cast<double>(iterations) * chains * width / seconds;
+}
+
 template <int Dim> void measure(const std::string& name, const ParticleCloud& cloud, int steps, double paperSteps)
 {
     using Vec = Eigen::Matrix<double, Dim, 1>;
@@ -116,6 +162,12 @@ template <int Dim> void measure(const std::string& name, const ParticleCloud& cl
     auto& model = solver.model();
     std::cout << name << ", " << materialName << ": " << model.nParticles() << " particles, " << model.nBonds() << " bonds, "
               << model.nUniqueBlocks() << " distinct neighbourhoods, set-up " << std::setprecision(3) << setup << " s\n";
+    const double productFmas = 2.0 * Dim * Dim * static_cast<double>(model.nPairs());
+    const double peak = peakFmaPerSecond();
+    std::cout << "    pair-block products: " << std::setprecision(3) << productFmas / 1e6 << " M FMAs per step (without the padding of rows), "
+              << productFmas / peak * 1e3 << " ms/step at this core's peak of " << peak / 1e9 << " G FMA/s";
+    if (paperSteps > 0) std::cout << " (" << productFmas / peak * paperSteps << " s for " << paperSteps << " steps on one core)";
+    std::cout << "\n";
     for (int threads : threadCounts) {
         omp_set_num_threads(threads);
         solver.initialiseAccelerations(g);
