@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <numeric>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <unordered_map>
 
@@ -33,6 +34,32 @@ inline Eigen::Matrix<double, Dim, Dim> firstPiolaKirchhoff(const Eigen::Matrix3d
         cof = J * F.inverse().transpose();
     }
     return sigma.template topLeftCorner<Dim, Dim>() * cof;
+}
+
+// One vector of 8 doubles (GCC vector extension: one AVX-512 register, or pieces of narrower
+// ones), for the pair products below.
+using LaneVector = double __attribute__((vector_size(8 * sizeof(double))));
+
+// out[h][ij][c] = sum over r < nRows, in the order of r, of rhs[ij * nPad + r] rows[r * nPad + h * 8 + c]
+// (h < Groups, ij < Components): the product of a block of rows (pair weights, one row per family
+// member, the bonds across) with Components columns. The Groups x Components accumulators are
+// independent chains held in registers (16 in 2D with AVX-512), so that the FMA latency is hidden.
+// Measured on the slope: about half the core's peak FMA rate (pdBenchmark prints both).
+template <int Groups, int Components>
+inline void pairProduct(const double* __restrict rows, const double* __restrict rhs, int nRows, int nPad,
+                        double (*out)[Components][8])
+{
+    LaneVector acc[Groups][Components] = {};
+    for (int r = 0; r < nRows; ++r) {
+        LaneVector weights[Groups];
+        for (int h = 0; h < Groups; ++h) std::memcpy(&weights[h], rows + static_cast<std::size_t>(r) * nPad + h * 8, sizeof(LaneVector));
+        for (int ij = 0; ij < Components; ++ij) {
+            const double factor = rhs[ij * nPad + r];
+            for (int h = 0; h < Groups; ++h) acc[h][ij] += factor * weights[h];
+        }
+    }
+    for (int h = 0; h < Groups; ++h)
+        for (int ij = 0; ij < Components; ++ij) std::memcpy(out[h][ij], &acc[h][ij], sizeof(LaneVector));
 }
 
 } // namespace
@@ -308,16 +335,8 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
     for (int k0 = 0; k0 < n; k0 += passLanes) {
         // Eq. 14 for `passLanes` bonds at once: N_xi(i, j) = sum_xi' W(xi, xi') Y_i<xi'> xi'_j, the
         // accumulators held in registers, each sum in the order of the family.
-        double acc[groups][D2][lanes] = {};
-        for (int k2 = 0; k2 < n; ++k2) {
-            const double* __restrict wk = wT + k2 * nPad + k0;
-            for (int ij = 0; ij < D2; ++ij) {
-                const double zk = z[ij * nPad + k2];
-                for (int h = 0; h < groups; ++h)
-#pragma omp simd
-                    for (int c = 0; c < lanes; ++c) acc[h][ij][c] += zk * wk[h * lanes + c];
-            }
-        }
+        double acc[groups][D2][lanes];
+        pairProduct<groups, D2>(wT + k0, z, n, nPad, acc);
         // Eq. 13: F_xi = N_xi K_xi^-1, in place.
         for (int h = 0; h < groups; ++h)
 #pragma omp simd
@@ -385,16 +404,8 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
             }
     }
     for (int k0 = 0; k0 < n; k0 += passLanes) {
-        double sum[groups][D2][lanes] = {};
-        for (int k = 0; k < n; ++k) {
-            const double* __restrict wk = w + k * nPad + k0;
-            for (int ij = 0; ij < D2; ++ij) {
-                const double q = ap[ij * nPad + k];
-                for (int h = 0; h < groups; ++h)
-#pragma omp simd
-                    for (int c = 0; c < lanes; ++c) sum[h][ij][c] += q * wk[h * lanes + c];
-            }
-        }
+        double sum[groups][D2][lanes];
+        pairProduct<groups, D2>(w + k0, ap, n, nPad, sum);
         for (int h = 0; h < groups && k0 + h * lanes < n; ++h) {
             const int kh = k0 + h * lanes;
             double t[Dim][lanes];
