@@ -437,11 +437,17 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
     const std::size_t st = state.stride;
     // Lanes that are updated: intact bonds of this particle (not padding, not broken). A double
     // flag (1 or 0), so that the selects below compare values as wide as the data and vectorise.
+    // The common case, eight intact bonds, from one 8-byte read of the flags and one vector fill
+    // (flags written lane by lane and then read as a vector stall the load: store forwarding).
     double live[lanes];
-    bool allLive = count == lanes;
-    for (int c = 0; c < lanes; ++c) {
-        live[c] = c < count && state.intact[b0 + c] ? 1.0 : 0.0;
-        allLive = allLive && live[c] != 0.0;
+    std::uint64_t flags = 0;
+    if (count == lanes) std::memcpy(&flags, state.intact.data() + b0, sizeof flags);
+    const bool allLive = flags == 0x0101010101010101ull;
+    if (allLive) {
+#pragma omp simd
+        for (int c = 0; c < lanes; ++c) live[c] = 1.0;
+    } else {
+        for (int c = 0; c < lanes; ++c) live[c] = c < count && state.intact[b0 + c] ? 1.0 : 0.0;
     }
     // Structure of arrays: lanes past `count` read the next bonds (or the padding), never stored.
     for (int k = 0; k < 6; ++k) {
