@@ -108,7 +108,7 @@ template <int Dim> double yieldedShare(const ExplicitSolver<Dim>& solver)
 /// Double-precision fused multiply-adds per second on one core: 16 independent chains of the
 /// widest vector the build targets (the register blocking of the pair products), so that neither
 /// the latency of one FMA nor memory limits it.
-double peakFmaPerSecond()
+double measurePeakFmaPerSecond()
 {
     constexpr int chains = 16;
     constexpr long iterations = 20'000'000;
@@ -142,6 +142,13 @@ double peakFmaPerSecond()
     for (int i = 0; i < chains; ++i) sum += first(acc[i]);
     if (!(sum > 0)) throw Error("pdBenchmark: the FMA peak loop lost its values");
     return static_cast<double>(iterations) * chains * width / seconds;
+}
+
+/// The same, measured once per run: a property of the core, shared by both geometries.
+double peakFmaPerSecond()
+{
+    static const double peak = measurePeakFmaPerSecond();
+    return peak;
 }
 
 template <int Dim> void measure(const std::string& name, const ParticleCloud& cloud, int steps, double paperSteps)
