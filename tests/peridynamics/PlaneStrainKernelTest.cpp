@@ -59,9 +59,20 @@ TEST(PlaneStrainKernel, AgreesWithTheScalarHughesWingetUpdate)
                 scale = std::max(scale, std::abs(sb.stress[c * sb.stride + k]));
                 worst = std::max(worst, std::abs(sa.stress[c * sa.stride + k] - sb.stress[c * sb.stride + k]));
             }
+        // Each internal variable against its own size (cohesion in Pa, plastic strain of order 1e-3):
+        // the worst difference relative to the variable's largest value over the bonds.
         double worstQ = 0;
-        for (std::size_t k = 0; k < sa.internal.size(); ++k) worstQ = std::max(worstQ, std::abs(sa.internal[k] - sb.internal[k]));
-        std::cout << "largest stress difference " << worst << " Pa of " << scale << " Pa; internal variables " << worstQ << "\n";
+        for (int v = 0; v < sb.nInternal; ++v) {
+            double size = 0, difference = 0;
+            for (std::size_t k = 0; k < sb.nBonds; ++k) {
+                const std::size_t i = k * sb.nInternal + v;
+                size = std::max(size, std::abs(sb.internal[i]));
+                difference = std::max(difference, std::abs(sa.internal[i] - sb.internal[i]));
+            }
+            if (size > 0) worstQ = std::max(worstQ, difference / size);
+        }
+        std::cout << "largest stress difference " << worst << " Pa of " << scale << " Pa; internal variables " << worstQ
+                  << " of their size\n";
         EXPECT_GT(scale, 1e4);                // the motion does load the bonds
         if (druckerPrager) {                  // and the soil yields: the plastic returns are compared too
             double plastic = 0;
@@ -70,6 +81,6 @@ TEST(PlaneStrainKernel, AgreesWithTheScalarHughesWingetUpdate)
             EXPECT_GT(plastic, 1e-4);
         }
         EXPECT_LT(worst, 1e-9 * scale);       // round-off of two orders of the same operations, over 20 steps
-        EXPECT_LT(worstQ, 1e-9 * (1 + 5e3)); // cohesion is the largest internal variable (Pa)
+        EXPECT_LT(worstQ, 1e-9);
     }
 }
