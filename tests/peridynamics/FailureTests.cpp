@@ -388,6 +388,26 @@ TEST(Failure, BondsBrokenInAStepKeepTheStepsStrainIncrement)
     }
     std::cout << broken.size() / 2 << " bonds broken; largest difference in sigma_xx " << worst << " Pa of " << scale << " Pa\n";
     EXPECT_LT(worst, 1e-9 * scale); // the patch test holds to ~1e-12 relative; one step's increment is 1/30 of the stress
+
+    // And both against the closed form: F_n = diag(1 + rate n dt, 1), no spin, so each step's
+    // Hughes-Winget strain increment (eq. 39-41) is 2 (F_n+1 - F_n) / (F_n+1 + F_n) along x, and the
+    // plane-strain elastic stress is sigma_xx = (lambda + 2 mu) sum, sigma_yy = lambda sum.
+    const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
+    double strain = 0;
+    for (int k = 0; k < 30; ++k) {
+        const double Fn = 1 + rate * k * dt, Fn1 = 1 + rate * (k + 1) * dt;
+        strain += 2 * (Fn1 - Fn) / (Fn1 + Fn);
+    }
+    double worstClosedForm = 0;
+    for (const auto* solver : {breaking.get(), prebroken.get()})
+        for (std::size_t b = 0; b < intact.size(); ++b) {
+            if (!intact[b]) continue;
+            const Eigen::Matrix3d sigma = solver->state().bonds.stressTensor(b);
+            worstClosedForm = std::max({worstClosedForm, std::abs(sigma(0, 0) - (lambda + 2 * mu) * strain),
+                                        std::abs(sigma(1, 1) - lambda * strain)});
+        }
+    std::cout << "largest difference from the closed form " << worstClosedForm << " Pa of " << (lambda + 2 * mu) * strain << " Pa\n";
+    EXPECT_LT(worstClosedForm, 1e-9 * (lambda + 2 * mu) * strain);
 }
 
 TEST(Failure, ThreeDimensionalBlockStretchedApartFallsFreely)
