@@ -26,6 +26,22 @@ expected=$(sed -n 's|^[[:space:]]*([[:space:]]*\([^[:space:]()]*\)[[:space:]].*|
 [ -n "$expected" ] || fail "no (folder value) lines in system/tabulateRunoutDict"
 found=$(awk '!/^#/ && NF { print $5 }' "$table")
 [ "$expected" = "$found" ] || fail "$table lists the cases '$(echo $found)', expected '$(echo $expected)'"
+# Each row's parameter value is the dictionary's for that case (the second word of its line), or,
+# for `particleCount`, the number of particles the sub-case was built with (constant/particles).
+values=$(sed -n 's|^[[:space:]]*([[:space:]]*[^[:space:]()]*[[:space:]][[:space:]]*\([^[:space:]()]*\)[[:space:]]*).*|\1|p' system/tabulateRunoutDict)
+wanted=""
+set -- $values
+for folder in $expected; do
+    value=$1; shift
+    if [ "$value" = particleCount ]; then
+        value=$(sed -n '/^[0-9][0-9]*$/{p;q}' "$folder/constant/particles/positions")
+    fi
+    wanted="$wanted $value"
+done
+foundValues=$(awk '!/^#/ && NF { print $1 }' "$table")
+awk -v a="$wanted" -v b="$(echo $foundValues)" 'BEGIN { n = split(a, x); m = split(b, y); if (n != m) exit 1;
+    for (i = 1; i <= n; ++i) if (x[i] + 0 != y[i] + 0) exit 1 }' ||
+    fail "$table has the parameter values '$(echo $foundValues)', expected '$(echo $wanted)'"
 for folder in $expected; do
     [ -s "$folder/postProcessing/runout/runoutSummary" ] || fail "$folder has no run-out summary"
     ls "$folder"/VTK/*.pvd > /dev/null 2>&1 || fail "$folder has no VTK series"
