@@ -280,7 +280,10 @@ TEST(Failure, BreakingABondWithoutMotionChangesNoStress)
 TEST(Failure, ParticleWithCollinearBondsLeftFailsAndItsNeighboursAreRebuilt)
 {
     // Section 2.3: K_xi of the bonds left singular (all along x) -> the particle fails. Its
-    // neighbours then hold exactly the reference of a model built with those bonds absent.
+    // neighbours then hold exactly the reference of a fresh model in which every particle, not
+    // only those the cascade chose, is rebuilt with the final flags (the constructor builds K_xi and
+    // the pair blocks with the same functions, so this checks which particles the cascade rebuilds
+    // and in what order, not the rebuild itself: the patch tests check that).
     Perturbed p;
     auto& model = p.solver->model();
     auto& s = p.solver->state();
@@ -300,7 +303,7 @@ TEST(Failure, ParticleWithCollinearBondsLeftFailsAndItsNeighboursAreRebuilt)
     EXPECT_EQ(events.firstFailed, 55);
     const auto failed = failedParticles(q.solver->model().families(), qs.bonds);
     for (std::size_t i = 0; i < failed.size(); ++i) EXPECT_EQ(failed[i], i == A ? 1.0 : 0.0) << i;
-    // Independent reference: a fresh model whose every rebuilt particle gets the final flags.
+    // Reference: a fresh model whose every particle gets the final flags.
     Perturbed r;
     auto& rs = r.solver->state();
     rs.bonds.intact = qs.bonds.intact;
