@@ -68,7 +68,8 @@ public:
     /// Up to `lanes` bonds at once, in structure-of-arrays form (component-major: xx xy xz yy yz zz
     /// for both the strain increment and the stress), for the vectorised 2D kernel. The default
     /// calls integrate() bond by bond; a model may override it with a loop the compiler vectorises.
-    static constexpr int lanes = 8;
+    /// (16: two AVX-512 registers per value, so that the vector code has two independent chains.)
+    static constexpr int lanes = 16;
     struct Batch {
         int count = 0;
         double strainIncrement[6][lanes];

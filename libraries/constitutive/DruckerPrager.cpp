@@ -307,7 +307,8 @@ namespace {
 // square roots (std::sqrt's errno) scalar, and passed the lanes between scalar and vector loops
 // through memory, where every vector load of eight scalar stores waits for them to retire; with the
 // cache misses on q that was about 20 ns a bond on the slope benchmark.)
-constexpr int batchLanes = ConstitutiveModel::lanes;
+constexpr int batchLanes = 8; // one AVX-512 register (ConstitutiveModel::lanes is a multiple of it)
+static_assert(ConstitutiveModel::lanes % batchLanes == 0);
 using Lanes = double __attribute__((vector_size(batchLanes * sizeof(double))));
 using LaneMask = decltype(Lanes{} < Lanes{}); // 64-bit integer lanes, all bits set: true
 
@@ -381,23 +382,29 @@ Lanes evolved(Lanes x0, double H, double residual, Lanes epsBar)
 
 void DruckerPrager::integrate(Batch& b) const
 {
-    constexpr int L = lanes;
-    static_assert(L == batchLanes);
-    const int count = b.count;
+    // In vectors of eight lanes, one after the other (a GCC vector of all sixteen is lowered to
+    // scalar code in places).
+    for (int first = 0; first < b.count; first += batchLanes) integrateEight(b, first);
+}
+
+void DruckerPrager::integrateEight(Batch& b, int first) const
+{
+    constexpr int L = batchLanes;
+    const int count = std::min(L, b.count - first);
     // The q pointers of the lanes; padding lanes (past count) read the dictionary's initial state
     // (paddingState_), so that all lanes compute something finite without reading their own pointers.
     static_assert(L == 8, "the lane indices below");
     const LaneMask laneIndex = {0, 1, 2, 3, 4, 5, 6, 7};
     const LaneMask active = laneIndex < count;
     Addresses qOf;
-    std::memcpy(&qOf, b.q, sizeof qOf);
+    std::memcpy(&qOf, b.q + first, sizeof qOf);
     qOf = active ? qOf : Addresses{} + reinterpret_cast<std::uint64_t>(paddingState_.data());
     // The solver stores the bonds' internal variables one after the other and calls this for
     // consecutive bonds: fetch the next batch's variables now, so that their cache misses overlap
     // with this batch's work. (A guess about the caller: a prefetch never faults; a wrong one only
     // costs its bandwidth.)
     if (count > 0) {
-        const char* next = reinterpret_cast<const char*>(b.q[count - 1] + nVariables);
+        const char* next = reinterpret_cast<const char*>(b.q[first + count - 1] + nVariables);
         for (int line = 0; line < (L * nVariables * int(sizeof(double)) + 63) / 64 + 1; ++line)
             __builtin_prefetch(next + 64 * line, 1);
     }
@@ -441,9 +448,9 @@ void DruckerPrager::integrate(Batch& b) const
     // xx xy xz yy yz zz, as in the Batch.
     Lanes t[6];
     {
-        const Lanes exx = load(b.strainIncrement[0]), eyy = load(b.strainIncrement[3]), ezz = load(b.strainIncrement[5]);
+        const Lanes exx = load(b.strainIncrement[0] + first), eyy = load(b.strainIncrement[3] + first), ezz = load(b.strainIncrement[5] + first);
         const Lanes trace = exx + (eyy + ezz);
-        for (int k = 0; k < 6; ++k) t[k] = load(b.stress[k]) + twoMu * load(b.strainIncrement[k]);
+        for (int k = 0; k < 6; ++k) t[k] = load(b.stress[k] + first) + twoMu * load(b.strainIncrement[k] + first);
         t[0] += lambda * trace;
         t[3] += lambda * trace;
         t[5] += lambda * trace;
@@ -478,12 +485,12 @@ void DruckerPrager::integrate(Batch& b) const
     const Lanes factor = 1.0 - dgamma * twoMu / select(sN > 0.0, sN, splat(1.0)); // eq. 35
     // (The three are exclusive: f > 0 or not, beyond the apex or not.)
     const Lanes zero = splat(0.0);
-    store(select(coneOk, factor * sxx + pReturned, select(apexOk, pApex, txx)), b.stress[0]);
-    store(select(coneOk, factor * syy + pReturned, select(apexOk, pApex, tyy)), b.stress[3]);
-    store(select(coneOk, factor * szz + pReturned, select(apexOk, pApex, tzz)), b.stress[5]);
-    store(select(coneOk, factor * txy, select(apexOk, zero, txy)), b.stress[1]);
-    store(select(coneOk, factor * txz, select(apexOk, zero, txz)), b.stress[2]);
-    store(select(coneOk, factor * tyz, select(apexOk, zero, tyz)), b.stress[4]);
+    store(select(coneOk, factor * sxx + pReturned, select(apexOk, pApex, txx)), b.stress[0] + first);
+    store(select(coneOk, factor * syy + pReturned, select(apexOk, pApex, tyy)), b.stress[3] + first);
+    store(select(coneOk, factor * szz + pReturned, select(apexOk, pApex, tzz)), b.stress[5] + first);
+    store(select(coneOk, factor * txy, select(apexOk, zero, txy)), b.stress[1] + first);
+    store(select(coneOk, factor * txz, select(apexOk, zero, txz)), b.stress[2] + first);
+    store(select(coneOk, factor * tyz, select(apexOk, zero, tyz)), b.stress[4] + first);
     const LaneMask returned = coneOk | apexOk;
     const LaneMask scalarLane = ~(elasticOk | returned) & active; // (padding lanes: never)
 
@@ -497,7 +504,7 @@ void DruckerPrager::integrate(Batch& b) const
         store(phiN, phi);
         store(psiN, psi);
         for (int l = 0; l < count; ++l) {
-            double* q = b.q[l];
+            double* q = b.q[first + l];
             q[equivalentPlasticStrain] = eps[l];
             q[cohesion] = c[l];
             q[frictionAngle] = phi[l];
@@ -514,8 +521,8 @@ void DruckerPrager::integrate(Batch& b) const
             // t holds this lane's trial stress, bit-identical to the scalar integrate()'s.
             Eigen::Matrix3d trial, sigma;
             for (int k = 0; k < 6; ++k) trial(row[k], col[k]) = trial(col[k], row[k]) = t[k][l];
-            correct(trial, cN[l], phiN[l], psiN[l], Coefficients{A[l], B[l]}, sigma, b.q[l]);
-            for (int k = 0; k < 6; ++k) b.stress[k][l] = sigma(row[k], col[k]); // symmetric: the scalar return keeps it so
+            correct(trial, cN[l], phiN[l], psiN[l], Coefficients{A[l], B[l]}, sigma, b.q[first + l]);
+            for (int k = 0; k < 6; ++k) b.stress[k][first + l] = sigma(row[k], col[k]); // symmetric: the scalar return keeps it so
         }
     }
 }

@@ -40,21 +40,22 @@ inline Eigen::Matrix<double, Dim, Dim> firstPiolaKirchhoff(const Eigen::Matrix3d
 // ones), for the pair products below.
 using LaneVector = double __attribute__((vector_size(8 * sizeof(double))));
 
-// out[h][ij][c] = sum over r < nRows, in the order of r, of rhs[ij * nPad + r] rows[r * nPad + h * 8 + c]
+// out[h][ij][c] = sum over r < nRows, in the order of r, of rhs[ij * rhsStride + r] rows[r * rowStride + h * 8 + c]
 // (h < Groups, ij < Components): the product of a block of rows (pair weights, one row per family
 // member, the bonds across) with Components columns. The Groups x Components accumulators are
 // independent chains held in registers (16 in 2D with AVX-512), so that the FMA latency is hidden.
 // Measured on the slope: about half the core's peak FMA rate (pdBenchmark prints both).
 template <int Groups, int Components>
-inline void pairProduct(const double* __restrict rows, const double* __restrict rhs, int nRows, int nPad,
-                        double (*out)[Components][8])
+inline void pairProduct(const double* __restrict rows, int rowStride, const double* __restrict rhs, std::size_t rhsStride,
+                        int nRows, double (*out)[Components][8])
 {
     LaneVector acc[Groups][Components] = {};
     for (int r = 0; r < nRows; ++r) {
         LaneVector weights[Groups];
-        for (int h = 0; h < Groups; ++h) std::memcpy(&weights[h], rows + static_cast<std::size_t>(r) * nPad + h * 8, sizeof(LaneVector));
+        for (int h = 0; h < Groups; ++h)
+            std::memcpy(&weights[h], rows + static_cast<std::size_t>(r) * rowStride + h * 8, sizeof(LaneVector));
         for (int ij = 0; ij < Components; ++ij) {
-            const double factor = rhs[ij * nPad + r];
+            const double factor = rhs[ij * rhsStride + r];
             for (int h = 0; h < Groups; ++h) acc[h][ij] += factor * weights[h];
         }
     }
@@ -106,6 +107,10 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
         }
         nUniqueBlocks_ = seen.size();
     }
+    for (std::size_t A0 = 0; A0 < n; A0 += chunkParticles) {
+        const std::size_t A1 = std::min<std::size_t>(n, A0 + chunkParticles);
+        chunkStride_ = std::max<std::size_t>(chunkStride_, families_.offsets[A1] - families_.offsets[A0] + std::max(passLanes, stressLanes));
+    }
     if (material.nInternalVariables() > maxInternalVariables)
         throw Error("BondAssociatedModel: more than " + std::to_string(maxInternalVariables) + " internal variables per bond");
     nPairs_ = 0;
@@ -117,7 +122,7 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
 
     Kinv_.resize(nb);
     m_.resize(nb);
-    alpha_.resize(nb + lanes);
+    alpha_.resize(nb + stressLanes);
     t_.assign(nb, Vec::Zero());
     intactRef_.assign(nb, 1);
     privateBlock_.assign(n, 0);
@@ -289,38 +294,36 @@ template <int Dim> void BondAssociatedModel<Dim>::buildPairBlock(std::size_t A, 
     }
 }
 
+template <int Dim> const double* BondAssociatedModel<Dim>::pairBlockOf(std::size_t A, double* scratch) const
+{
+    if (precomputed_) return blocks_.data() + pairOffset_[A];
+    double* own = scratch + particleScratchSize() - blockSize(maxFamily_);
+    buildPairBlock(A, own);
+    return own;
+}
+
+template <int Dim> bool BondAssociatedModel<Dim>::anyIntactBond(std::size_t A, const BondState<Dim>& state) const
+{
+    for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b)
+        if (state.intact[b]) return true;
+    return false;
+}
+
 template <int Dim>
-void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<Vec>& x, BondState<Dim>& state,
-                                               bool update, double* scratch, bool& inverted) const
+void BondAssociatedModel<Dim>::deformationGradients(std::size_t A, const std::vector<Vec>& x, const double* block, double* scratch,
+                                                    double* F, std::size_t stride) const
 {
     const std::int64_t o = families_.offsets[A];
     const int n = families_.familySize(A);
-    // A failed particle (no intact bond) has no force state and nothing to update.
-    bool anyIntact = false;
-    for (int k = 0; k < n && !anyIntact; ++k) anyIntact = state.intact[o + k];
-    if (!anyIntact) {
-        for (int k = 0; k < n; ++k) t_[o + k].setZero();
-        return;
-    }
     constexpr int D2 = Dim * Dim;
     const int nPad = padded(n), maxPad = padded(maxFamily_);
     double* z = scratch;         // D2 x nPad: Y<xi'> (x) xi' (SoA)
-    double* ap = z + D2 * maxPad; // D2 x nPad: alpha_xi P_xi, then alpha_xi P_xi K_xi^-1 (variational)
-    const double* block;
-    if (precomputed_) {
-        block = blocks_.data() + pairOffset_[A];
-    } else {
-        double* own = ap + D2 * maxPad;
-        buildPairBlock(A, own);
-        block = own;
-    }
+    double* y = z + D2 * maxPad; // Dim x n: Y<xi'>
     const double* wT = block;
-    const double* w = wT + static_cast<std::size_t>(n) * nPad;
-    const double* kinv = w + static_cast<std::size_t>(n) * nPad;
+    const double* kinv = wT + 2 * static_cast<std::size_t>(n) * nPad;
     const double* xiRows = kinv + D2 * nPad;
     // The deformed bonds Y<xi'> (a gather), then their products with xi' as vectors.
     const Vec xA = x[A];
-    double* y = ap; // Dim x n, free until the stresses are computed
     for (int k = 0; k < n; ++k) {
         const Vec Y = x[families_.neighbours[o + k]] - xA;
         for (int i = 0; i < Dim; ++i) y[i * n + k] = Y[i];
@@ -329,15 +332,12 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
         for (int j = 0; j < Dim; ++j)
 #pragma omp simd
             for (int k = 0; k < n; ++k) z[(i * Dim + j) * nPad + k] = y[i * n + k] * xiRows[j * nPad + k];
-    const bool variational = properties_.forceState == PeridynamicProperties::ForceState::variational;
-    if (variational) std::fill(ap, ap + D2 * nPad, 0.0);
-    const int nq = state.nInternal;
     for (int k0 = 0; k0 < n; k0 += passLanes) {
         // Eq. 14 for `passLanes` bonds at once: N_xi(i, j) = sum_xi' W(xi, xi') Y_i<xi'> xi'_j, the
         // accumulators held in registers, each sum in the order of the family.
         double acc[groups][D2][lanes];
-        pairProduct<groups, D2>(wT + k0, z, n, nPad, acc);
-        // Eq. 13: F_xi = N_xi K_xi^-1, in place.
+        pairProduct<groups, D2>(wT + k0, nPad, z, nPad, n, acc);
+        // Eq. 13: F_xi = N_xi K_xi^-1 (the pass's padding lanes too: zero K^-1 rows, F = 0 there).
         for (int h = 0; h < groups; ++h)
 #pragma omp simd
             for (int c = 0; c < lanes; ++c) {
@@ -348,64 +348,41 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
                     for (int j = 0; j < Dim; ++j) {
                         double sum = 0.0;
                         for (int l = 0; l < Dim; ++l) sum += N[i * Dim + l] * kinv[(l * Dim + j) * nPad + k];
-                        acc[h][i * Dim + j][c] = sum;
+                        F[(i * Dim + j) * stride + k] = sum;
                     }
             }
-        for (int h = 0; h < groups && k0 + h * lanes < n; ++h) {
-            const int kh = k0 + h * lanes;
-            const int count = std::min(lanes, n - kh);
-            if constexpr (Dim == 2) {
-                if (update && variational) {
-                    planeStrainLanes(o + kh, count, acc[h], state, ap + kh, nPad, inverted);
-                    continue;
-                }
-            }
-            for (int c = 0; c < count; ++c) {
-                const std::int64_t b = o + kh + c;
-                Mat Fnew;
-                for (int i = 0; i < Dim; ++i)
-                    for (int j = 0; j < Dim; ++j) Fnew(i, j) = acc[h][i * Dim + j][c];
-                if (!state.intact[b]) {
-                    state.setDeformationGradient(b, Fnew);
-                    t_[b].setZero();
-                    continue;
-                }
-                Eigen::Matrix3d sigma = state.stressTensor(b);
-                if (update) {
-                    hughesWingetUpdate<Dim>(state.deformationGradient(b), Fnew, *stressUpdate_, sigma, state.internal.data() + b * nq);
-                    state.setStress(b, sigma);
-                    sigma = state.stressTensor(b);
-                }
-                state.setDeformationGradient(b, Fnew);
-                const Mat P = firstPiolaKirchhoff(sigma, Fnew, inverted);
-                if (variational) {
-                    for (int i = 0; i < Dim; ++i)
-                        for (int j = 0; j < Dim; ++j) ap[(i * Dim + j) * nPad + kh + c] = alpha_[b] * P(i, j);
-                } else {
-                    t_[b] = P * m_[b]; // eq. 10
-                }
-            }
-        }
     }
-    if (!variational) return;
+}
+
+template <int Dim>
+void BondAssociatedModel<Dim>::forceStatesFromStress(std::size_t A, const double* block, double* ap, std::size_t apStride) const
+{
     // The force of A's stored energy V_A sum_xi alpha_xi W(F_xi) on its neighbour xi':
     // dF_xi / dY<xi'> = W(xi, xi') (I (x) K_xi^-1 xi'), so
     // t<xi'> = V_A [sum_xi W(xi, xi') Q_xi] xi' with Q_xi = alpha_xi P_xi K_xi^-1, for `passLanes`
     // neighbours xi' at once, summed over xi in the family's order.
+    const std::int64_t o = families_.offsets[A];
+    const int n = families_.familySize(A);
+    constexpr int D2 = Dim * Dim;
+    const int nPad = padded(n);
+    const double* w = block + static_cast<std::size_t>(n) * nPad;
+    const double* kinv = w + static_cast<std::size_t>(n) * nPad;
+    const double* xiRows = kinv + D2 * nPad;
+    // Q in place, over the family's own bonds only (in a chunk's buffer the next particle's follow).
 #pragma omp simd
-    for (int k = 0; k < nPad; ++k) {
+    for (int k = 0; k < n; ++k) {
         double a[D2];
-        for (int ij = 0; ij < D2; ++ij) a[ij] = ap[ij * nPad + k];
+        for (int ij = 0; ij < D2; ++ij) a[ij] = ap[ij * apStride + k];
         for (int i = 0; i < Dim; ++i)
             for (int j = 0; j < Dim; ++j) {
                 double sum = 0.0;
                 for (int l = 0; l < Dim; ++l) sum += a[i * Dim + l] * kinv[(l * Dim + j) * nPad + k];
-                ap[(i * Dim + j) * nPad + k] = sum;
+                ap[(i * Dim + j) * apStride + k] = sum;
             }
     }
     for (int k0 = 0; k0 < n; k0 += passLanes) {
         double sum[groups][D2][lanes];
-        pairProduct<groups, D2>(w + k0, ap, n, nPad, sum);
+        pairProduct<groups, D2>(w + k0, nPad, ap, apStride, n, sum);
         for (int h = 0; h < groups && k0 + h * lanes < n; ++h) {
             const int kh = k0 + h * lanes;
             double t[Dim][lanes];
@@ -424,55 +401,152 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
 }
 
 template <int Dim>
-void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, const double (*acc)[lanes], BondState<Dim>& state,
-                                                double* ap, int nPad, bool& inverted) const
+void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<Vec>& x, BondState<Dim>& state,
+                                               bool update, double* scratch, bool& inverted) const
+{
+    const std::int64_t o = families_.offsets[A];
+    const int n = families_.familySize(A);
+    // A failed particle (no intact bond) has no force state and nothing to update.
+    if (!anyIntactBond(A, state)) {
+        for (int k = 0; k < n; ++k) t_[o + k].setZero();
+        return;
+    }
+    constexpr int D2 = Dim * Dim;
+    const int maxPad = padded(maxFamily_);
+    // Rows of fs >= nPad + stressLanes (the stress update reads whole vectors of lanes).
+    const std::size_t fs = static_cast<std::size_t>(maxPad + stressLanes);
+    double* Fnew = scratch + (D2 + Dim) * maxPad; // D2 x fs: F_xi at x, after the scratch of deformationGradients
+    double* ap = Fnew + D2 * fs;                  // D2 x fs: alpha_xi P_xi, then alpha_xi P_xi K_xi^-1 (variational)
+    const double* block = pairBlockOf(A, scratch);
+    deformationGradients(A, x, block, scratch, Fnew, fs);
+    const bool variational = properties_.forceState == PeridynamicProperties::ForceState::variational;
+    if constexpr (Dim == 2) {
+        if (update && variational) {
+            for (int k = 0; k < n; k += stressLanes)
+                planeStrainLanes(o + k, std::min(stressLanes, n - k), Fnew + k, fs, state, ap + k, fs, inverted);
+            forceStatesFromStress(A, block, ap, fs);
+            return;
+        }
+    }
+    if (variational) std::fill(ap, ap + D2 * fs, 0.0);
+    const int nq = state.nInternal;
+    for (int k = 0; k < n; ++k) {
+        const std::int64_t b = o + k;
+        Mat F;
+        for (int i = 0; i < Dim; ++i)
+            for (int j = 0; j < Dim; ++j) F(i, j) = Fnew[(i * Dim + j) * fs + k];
+        if (!state.intact[b]) {
+            state.setDeformationGradient(b, F);
+            t_[b].setZero();
+            continue;
+        }
+        Eigen::Matrix3d sigma = state.stressTensor(b);
+        if (update) {
+            hughesWingetUpdate<Dim>(state.deformationGradient(b), F, *stressUpdate_, sigma, state.internal.data() + b * nq);
+            state.setStress(b, sigma);
+            sigma = state.stressTensor(b);
+        }
+        state.setDeformationGradient(b, F);
+        const Mat P = firstPiolaKirchhoff(sigma, F, inverted);
+        if (variational) {
+            for (int i = 0; i < Dim; ++i)
+                for (int j = 0; j < Dim; ++j) ap[(i * Dim + j) * fs + k] = alpha_[b] * P(i, j);
+        } else {
+            t_[b] = P * m_[b]; // eq. 10
+        }
+    }
+    if (variational) forceStatesFromStress(A, block, ap, fs);
+}
+
+template <int Dim>
+void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, const std::vector<Vec>& x, BondState<Dim>& state,
+                                                double* scratch)
+{
+    // The particles A0..A1 in three sweeps, so that the stress update runs over their bonds as one
+    // flat sequence (the bonds of consecutive particles are consecutive), in full vectors: per
+    // particle it would pad every family to a multiple of the vector width (26 bonds in 32 lanes).
+    // 1. F_xi of every bond (pair products); 2. the stress update and alpha P of every bond;
+    // 3. the force states of every particle (pair products).
+    constexpr int D2 = Dim * Dim;
+    const std::int64_t first = families_.offsets[A0], last = families_.offsets[A1];
+    double* Fnew = scratch + particleScratchSize(); // D2 x chunkStride_, the chunk's bonds across
+    double* ap = Fnew + D2 * chunkStride_;
+    bool live[chunkParticles];
+    for (std::size_t A = A0; A < A1; ++A) {
+        live[A - A0] = anyIntactBond(A, state);
+        if (live[A - A0]) {
+            deformationGradients(A, x, pairBlockOf(A, scratch), scratch, Fnew + (families_.offsets[A] - first), chunkStride_);
+        } else {
+            // A failed particle: all its bonds are broken, so the stress update below leaves them
+            // alone (whatever its lanes of Fnew hold); no force state.
+            for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b) t_[b].setZero();
+        }
+    }
+    bool inverted = false;
+    for (std::int64_t b = first; b < last; b += stressLanes)
+        planeStrainLanes(b, static_cast<int>(std::min<std::int64_t>(stressLanes, last - b)), Fnew + (b - first), chunkStride_, state,
+                         ap + (b - first), chunkStride_, inverted);
+    for (std::size_t A = A0; A < A1; ++A) {
+        invertedFlag_[A] = 0;
+        if (live[A - A0]) forceStatesFromStress(A, pairBlockOf(A, scratch), ap + (families_.offsets[A] - first), chunkStride_);
+    }
+    if (!inverted) return;
+    // Which particles: those with an intact bond whose new F_xi (now in the state) has det <= 0.
+    for (std::size_t A = A0; A < A1; ++A)
+        for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b)
+            if (state.intact[b] && !(state.deformationGradient(b).determinant() > 0)) invertedFlag_[A] = 1;
+}
+
+template <int Dim>
+void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, const double* F, std::size_t fStride,
+                                                BondState<Dim>& state, double* ap, std::size_t apStride, bool& inverted) const
 {
     // The Hughes-Winget update (eq. 37-46, as in constitutive/HughesWinget.hpp) and P = sigma cof F
-    // for `lanes` bonds of one particle at once, structure of arrays, so that it vectorises; then
-    // the material's batch update. Padding lanes compute garbage that is never stored.
-    static_assert(ConstitutiveModel::lanes == lanes);
-    ConstitutiveModel::Batch batch;
+    // for `stressLanes` bonds of one particle at once, structure of arrays, so that it vectorises; then
+    // the material's batch update. Padding stressLanes compute garbage that is never stored.
+        ConstitutiveModel::Batch batch;
     batch.count = count;
-    double Fn[4][lanes], Fo[4][lanes];
+    double Fn[4][stressLanes], Fo[4][stressLanes];
     const std::size_t st = state.stride;
     // Lanes that are updated: intact bonds of this particle (not padding, not broken). A double
     // flag (1 or 0), so that the selects below compare values as wide as the data and vectorise.
-    // The common case, eight intact bonds, from one 8-byte read of the flags and one vector fill
+    // The common case, all bonds intact, from 8-byte reads of the flags and one vector fill
     // (flags written lane by lane and then read as a vector stall the load: store forwarding).
-    double live[lanes];
-    std::uint64_t flags = 0;
-    if (count == lanes) std::memcpy(&flags, state.intact.data() + b0, sizeof flags);
-    const bool allLive = flags == 0x0101010101010101ull;
+    double live[stressLanes];
+    std::uint64_t flags[stressLanes / 8] = {};
+    if (count == stressLanes) std::memcpy(flags, state.intact.data() + b0, sizeof flags);
+    bool allLive = true;
+    for (const std::uint64_t eight : flags) allLive = allLive && eight == 0x0101010101010101ull;
     if (allLive) {
 #pragma omp simd
-        for (int c = 0; c < lanes; ++c) live[c] = 1.0;
+        for (int c = 0; c < stressLanes; ++c) live[c] = 1.0;
     } else {
-        for (int c = 0; c < lanes; ++c) live[c] = c < count && state.intact[b0 + c] ? 1.0 : 0.0;
+        for (int c = 0; c < stressLanes; ++c) live[c] = c < count && state.intact[b0 + c] ? 1.0 : 0.0;
     }
-    // Structure of arrays: lanes past `count` read the next bonds (or the padding), never stored.
+    // Structure of arrays: stressLanes past `count` read the next bonds (or the padding), never stored.
     for (int k = 0; k < 6; ++k) {
         const double* s = state.stress.data() + k * st + b0;
 #pragma omp simd
-        for (int c = 0; c < lanes; ++c) batch.stress[k][c] = s[c];
+        for (int c = 0; c < stressLanes; ++c) batch.stress[k][c] = s[c];
     }
-    // F(i, j) at (i * 2 + j) * stride: xx, xy, yx, yy; Fo/Fn use the order xx, yx, xy, yy (acc is
-    // (i * 2 + j) like the state). Lanes that are not live get F = I before and after: a zero
+    // F(i, j) at (i * 2 + j) * stride: xx, xy, yx, yy; Fo/Fn use the order xx, yx, xy, yy (the new
+    // F is (i * 2 + j) like the state). Lanes that are not live get F = I before and after: a zero
     // increment, so that the material computes something finite there.
     static constexpr int fromSoA[4] = {0, 2, 1, 3};
     for (int k = 0; k < 4; ++k) {
         const double* f = state.F.data() + fromSoA[k] * st + b0;
         const double identity = (k == 0 || k == 3) ? 1.0 : 0.0;
 #pragma omp simd
-        for (int c = 0; c < lanes; ++c) {
-            const double old = f[c], current = acc[fromSoA[k]][c]; // loaded unconditionally: a select, not a branch
+        for (int c = 0; c < stressLanes; ++c) {
+            const double old = f[c], current = F[fromSoA[k] * fStride + c]; // loaded unconditionally: a select, not a branch
             Fo[k][c] = live[c] != 0.0 ? old : identity;
             Fn[k][c] = live[c] != 0.0 ? current : identity;
         }
     }
     // Broken bonds go through the material with their internal variables in a scratch copy, so
-    // that nothing of theirs is updated; padding lanes' q are never read.
-    double brokenQ[lanes][maxInternalVariables];
-    for (int c = 0; c < lanes; ++c) {
+    // that nothing of theirs is updated; padding stressLanes' q are never read.
+    double brokenQ[stressLanes][maxInternalVariables];
+    for (int c = 0; c < stressLanes; ++c) {
         const std::int64_t b = b0 + (c < count ? c : 0);
         batch.q[c] = state.internal.data() + b * state.nInternal;
         if (c < count && live[c] == 0.0) {
@@ -482,7 +556,7 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
     }
     int bad = 0;
 #pragma omp simd reduction(| : bad)
-    for (int c = 0; c < lanes; ++c) {
+    for (int c = 0; c < stressLanes; ++c) {
         const double fxx = Fn[0][c], fyx = Fn[1][c], fxy = Fn[2][c], fyy = Fn[3][c];
         const double Cxx = fxx - Fo[0][c], Cyx = fyx - Fo[1][c], Cxy = fxy - Fo[2][c], Cyy = fyy - Fo[3][c]; // eq. 39
         const double mxx = 0.5 * (fxx + Fo[0][c]), myx = 0.5 * (fyx + Fo[1][c]), mxy = 0.5 * (fxy + Fo[2][c]),
@@ -513,9 +587,9 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
     // P = sigma cof(F) (in-plane block), times the bond's energy share; zero where not live.
     // (alpha_ has room for a vector past the last bond, as the state's rows.)
     const double* alpha = alpha_.data() + b0;
-    double P[4][lanes];
+    double P[4][stressLanes];
 #pragma omp simd
-    for (int c = 0; c < lanes; ++c) {
+    for (int c = 0; c < stressLanes; ++c) {
         const double fxx = Fn[0][c], fyx = Fn[1][c], fxy = Fn[2][c], fyy = Fn[3][c];
         const double a = live[c] != 0.0 ? alpha[c] : 0.0;
         const double sxx = batch.stress[0][c], sxy = batch.stress[1][c], syy = batch.stress[3][c];
@@ -526,18 +600,18 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
     }
     for (int k = 0; k < 4; ++k)
 #pragma omp simd
-        for (int c = 0; c < count; ++c) ap[k * nPad + c] = P[k][c];
+        for (int c = 0; c < count; ++c) ap[k * apStride + c] = P[k][c];
     if (allLive) {
         // Every lane stored: vector stores, no per-lane tests.
         for (int k = 0; k < 4; ++k) {
             double* f = state.F.data() + fromSoA[k] * st + b0;
 #pragma omp simd
-            for (int c = 0; c < lanes; ++c) f[c] = Fn[k][c];
+            for (int c = 0; c < stressLanes; ++c) f[c] = Fn[k][c];
         }
         for (int k = 0; k < 6; ++k) {
             double* s = state.stress.data() + k * st + b0;
 #pragma omp simd
-            for (int c = 0; c < lanes; ++c) s[c] = batch.stress[k][c];
+            for (int c = 0; c < stressLanes; ++c) s[c] = batch.stress[k][c];
         }
         if (bad) inverted = true;
         return;
@@ -567,9 +641,15 @@ template <int Dim> auto BondAssociatedModel<Dim>::forceDensity(std::size_t A) co
     return sum;
 }
 
+template <int Dim> std::size_t BondAssociatedModel<Dim>::particleScratchSize() const
+{
+    const std::size_t maxPad = padded(maxFamily_);
+    return (Dim * Dim + Dim) * maxPad + 2 * Dim * Dim * (maxPad + stressLanes) + (precomputed_ ? 0 : blockSize(maxFamily_));
+}
+
 template <int Dim> std::size_t BondAssociatedModel<Dim>::scratchSize() const
 {
-    return static_cast<std::size_t>(2 * Dim * Dim * padded(maxFamily_)) + (precomputed_ ? 0 : blockSize(maxFamily_));
+    return particleScratchSize() + 2 * Dim * Dim * chunkStride_;
 }
 
 template <int Dim>
@@ -580,15 +660,27 @@ void BondAssociatedModel<Dim>::runKernel(const std::vector<Vec>& x, BondState<Di
     if (static_cast<int>(scratch_.size()) < threads || scratch_[0].size() < need) scratch_.assign(threads, std::vector<double>(need));
     const std::int64_t n = static_cast<std::int64_t>(nParticles());
     bool anyInverted = false;
+    const bool flatStressUpdate = Dim == 2 && update && precomputed_ &&
+                                  properties_.forceState == PeridynamicProperties::ForceState::variational;
 #pragma omp parallel reduction(|| : anyInverted) if (n >= parallelThreshold)
     {
         double* scratch = scratch_[omp_get_thread_num()].data();
+        if (flatStressUpdate) {
+            const std::int64_t nChunks = (n + chunkParticles - 1) / chunkParticles;
+#pragma omp for schedule(dynamic, 1)
+            for (std::int64_t c = 0; c < nChunks; ++c) {
+                const std::size_t A0 = c * chunkParticles, A1 = std::min<std::size_t>(n, A0 + chunkParticles);
+                planeStrainChunk(A0, A1, x, state, scratch);
+                for (std::size_t A = A0; A < A1; ++A) anyInverted = anyInverted || invertedFlag_[A];
+            }
+        } else {
 #pragma omp for schedule(dynamic, 32)
-        for (std::int64_t A = 0; A < n; ++A) {
-            bool inverted = false;
-            bondForceStates(A, x, state, update, scratch, inverted);
-            invertedFlag_[A] = inverted;
-            anyInverted = anyInverted || inverted;
+            for (std::int64_t A = 0; A < n; ++A) {
+                bool inverted = false;
+                bondForceStates(A, x, state, update, scratch, inverted);
+                invertedFlag_[A] = inverted;
+                anyInverted = anyInverted || inverted;
+            }
         }
     }
     invertedParticles_.clear();

@@ -96,7 +96,10 @@ public:
 private:
     using Base::material_, Base::stressUpdate_, Base::properties_, Base::X_, Base::volume_, Base::families_, Base::bondVolume_,
         Base::influence_, Base::maxFamily_, Base::gatherForces;
-    static constexpr int lanes = 8; // bonds updated together by the stress update (one vector)
+    static constexpr int lanes = 8; // doubles of one vector of the pair products
+    // Bonds updated together by the stress update (two vectors with 16: two independent chains of
+    // divisions and square roots, whose latency one alone leaves exposed).
+    static constexpr int stressLanes = ConstitutiveModel::lanes;
     // Bonds per pass of the two pair-block products, in vectors of `lanes`: where the CPU has 32
     // vector registers (AVX-512), groups * Dim^2 independent accumulators (16 in 2D, 18 in 3D)
     // keep both FMA units busy; with 16 registers one vector, as more would spill.
@@ -113,14 +116,32 @@ private:
     // (Dim^2 nPad) and xi (Dim nPad), each row zero-padded to nPad.
     static std::size_t blockSize(int n) { return static_cast<std::size_t>(2 * n + Dim * Dim + Dim) * padded(n); }
     void buildPairBlock(std::size_t A, double* block) const;
+    // The block of A (precomputed, or built into the end of A's part of the thread's scratch).
+    const double* pairBlockOf(std::size_t A, double* scratch) const;
+    bool anyIntactBond(std::size_t A, const BondState<Dim>& state) const;
+    // F_xi of A's bonds at x (eq. 13-14) into F[ij * stride + k] (and up to the padding of A's rows).
+    void deformationGradients(std::size_t A, const std::vector<Vec>& x, const double* block, double* scratch, double* F,
+                              std::size_t stride) const;
+    // The variational force states t_ of A's bonds from alpha P of its bonds at ap[ij * apStride + k]
+    // (overwritten with alpha P K^-1).
+    void forceStatesFromStress(std::size_t A, const double* block, double* ap, std::size_t apStride) const;
+    // One particle: F_xi, the stress update (with `update`) and the force states.
     void bondForceStates(std::size_t A, const std::vector<Vec>& x, BondState<Dim>& state, bool update, double* scratch,
                          bool& inverted) const;
-    void planeStrainLanes(std::int64_t b0, int count, const double (*acc)[lanes], BondState<Dim>& state, double* ap,
-                          int nPad, bool& inverted) const;
+    // The particles A0..A1 (at most chunkParticles) of a 2D variational update, their bonds' stress
+    // update in one flat sweep; sets invertedFlag_ of them.
+    void planeStrainChunk(std::size_t A0, std::size_t A1, const std::vector<Vec>& x, BondState<Dim>& state, double* scratch);
+    // The Hughes-Winget and material update of the bonds b0..b0+count (count <= stressLanes) from their new
+    // F at F[ij * fStride + c], alpha P into ap[ij * apStride + c].
+    void planeStrainLanes(std::int64_t b0, int count, const double* F, std::size_t fStride, BondState<Dim>& state,
+                          double* ap, std::size_t apStride, bool& inverted) const;
     // Computes F_xi (and with `update` the stresses) and the force states; collects the particles
     // with an inverted bond into invertedParticles_.
     void runKernel(const std::vector<Vec>& x, BondState<Dim>& state, bool update);
-    std::size_t scratchSize() const;
+    std::size_t particleScratchSize() const; // doubles of bondForceStates' scratch
+    std::size_t scratchSize() const;         // per thread, with planeStrainChunk's buffers
+    static constexpr int chunkParticles = 32;
+    std::size_t chunkStride_ = 0; // bonds of the largest chunk of particles, plus a pass or a batch of padding
 
     std::vector<Mat> Kinv_;               // per bond
     std::vector<Vec> m_;                  // force-state vector per bond (eq. 10 form)

@@ -159,6 +159,38 @@ TEST(Failure, InvertedParticlesFailInsteadOfStoppingTheRun)
     }
 }
 
+TEST(Failure, OnlyTheParticlesWhoseBondsInvertFail)
+{
+    // The left half of a 48 x 48 block (2304 particles: the parallel path, in chunks of particles)
+    // mirrored: a particle whose whole family lies in the mirrored half has det F_xi = -1 on every
+    // bond and must fail; one farther than the horizon from it sees no mirrored neighbour (F_xi = I)
+    // and must keep its bonds. Which particles a batch of bonds belongs to is thus checked across
+    // particle and thread boundaries.
+    const double dx = 0.5, dt = 1e-3, horizon = 3 * dx, half = 12.0;
+    const auto cloud = test::squareLattice(48, 48, dx);
+    auto solver = makeSolver(cloud);
+    solver->failure = MaterialFailure<2>(solver->model(), nullptr, true);
+    auto& s = solver->state();
+    solver->initialiseAccelerations(Eigen::Vector2d::Zero());
+    for (auto& x : s.x)
+        if (x.x() < half) x.x() = 2 * half - x.x() + 100.0; // mirrored and moved clear of the other half
+    solver->step(dt, 0.0, Eigen::Vector2d::Zero());
+    const auto failed = failedParticles(solver->model().families(), s.bonds);
+    int inside = 0, outside = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        const double X = cloud.positions[i].x();
+        if (X < half - horizon - 1e-9) {
+            EXPECT_EQ(failed[i], 1.0) << "particle " << i << " at X = " << X;
+            ++inside;
+        } else if (X > half + horizon + 1e-9) {
+            EXPECT_EQ(failed[i], 0.0) << "particle " << i << " at X = " << X;
+            ++outside;
+        }
+    }
+    EXPECT_GT(inside, 500);
+    EXPECT_GT(outside, 500);
+}
+
 namespace {
 // A 30 m x 10 m block (1200 particles: above the parallel threshold) on a fixed base, its top
 // rows pulled up at 0.3 m/s with a small critical stretch: bonds tear both before and after the
