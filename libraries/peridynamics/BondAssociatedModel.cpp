@@ -666,9 +666,11 @@ void BondAssociatedModel<Dim>::runKernel(const std::vector<Vec>& x, BondState<Di
     {
         double* scratch = scratch_[omp_get_thread_num()].data();
         if (flatStressUpdate) {
-            const std::int64_t nChunks = (n + chunkParticles - 1) / chunkParticles;
-#pragma omp for schedule(dynamic, 1)
-            for (std::int64_t c = 0; c < nChunks; ++c) {
+            // The same chunks on the same thread from step to step, as far as the balance allows.
+#pragma omp single
+            chunkScheduler_.reset((n + chunkParticles - 1) / chunkParticles, omp_get_num_threads());
+            const int thread = omp_get_thread_num();
+            for (std::int64_t c = 0; chunkScheduler_.next(thread, c);) {
                 const std::size_t A0 = c * chunkParticles, A1 = std::min<std::size_t>(n, A0 + chunkParticles);
                 planeStrainChunk(A0, A1, x, state, scratch);
                 for (std::size_t A = A0; A < A1; ++A) anyInverted = anyInverted || invertedFlag_[A];

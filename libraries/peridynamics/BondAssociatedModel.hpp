@@ -29,6 +29,7 @@
 // plane (K_xi singular) or that inverts (det F_xi <= 0) loses all its bonds.
 
 #include "constitutive/ConstitutiveModel.hpp"
+#include "core/AffinityScheduler.hpp"
 #include "particles/ParticleCloud.hpp"
 #include "peridynamics/Families.hpp"
 #include "peridynamics/CorrespondenceModelBase.hpp"
@@ -141,6 +142,7 @@ private:
     std::size_t particleScratchSize() const; // doubles of bondForceStates' scratch
     std::size_t scratchSize() const;         // per thread, with planeStrainChunk's buffers
     static constexpr int chunkParticles = 32;
+    AffinityScheduler chunkScheduler_;
     std::size_t chunkStride_ = 0; // bonds of the largest chunk of particles, plus a pass or a batch of padding
 
     std::vector<Mat> Kinv_;               // per bond

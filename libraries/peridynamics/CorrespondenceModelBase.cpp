@@ -49,7 +49,7 @@ template <int Dim> void CorrespondenceModelBase<Dim>::gatherForces(std::vector<V
 {
     const std::int64_t n = static_cast<std::int64_t>(nParticles());
     if (f.size() != static_cast<std::size_t>(n)) f.resize(n);
-#pragma omp parallel for schedule(dynamic, 256) if (n >= parallelThreshold)
+#pragma omp parallel for schedule(static) if (n >= parallelThreshold)
     for (std::int64_t A = 0; A < n; ++A) f[A] = this->forceDensity(A);
 }
 

@@ -110,7 +110,9 @@ template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec
     const std::int64_t n = static_cast<std::int64_t>(s.x.size());
     // Half kick (the damping force -c rho v of the first half-step uses v_n), velocity
     // constraints, drift, and the ground contact (section 2.5): one pass over the particles.
-#pragma omp parallel for schedule(dynamic, 256) if (n >= parallelThreshold)
+    // (Static schedules here: each thread keeps the same particles, those whose bonds it mostly
+    // updates, see AffinityScheduler, so their data stays in its core's caches.)
+#pragma omp parallel for schedule(static) if (n >= parallelThreshold)
     for (std::int64_t i = 0; i < n; ++i) {
         s.v[i] += 0.5 * dt * (s.a[i] - c * s.v[i]);
         boundaryConditions.applyTo(i, s.v[i]);
@@ -129,7 +131,7 @@ template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec
     }
     // Forces gathered per particle, second half kick (damping implicit in v_n+1), constraints.
     const double denominator = 1.0 + 0.5 * c * dt;
-#pragma omp parallel for schedule(dynamic, 256) if (n >= parallelThreshold)
+#pragma omp parallel for schedule(static) if (n >= parallelThreshold)
     for (std::int64_t i = 0; i < n; ++i) {
         s.a[i] = model_.forceDensity(i) / rho_ + body;
         s.v[i] = (s.v[i] + 0.5 * dt * s.a[i]) / denominator;

@@ -1,0 +1,62 @@
+#include "core/AffinityScheduler.hpp"
+
+#include "core/Error.hpp"
+
+#include <limits>
+#include <string>
+
+namespace periSlide {
+
+namespace {
+constexpr std::uint64_t pack(std::uint64_t begin, std::uint64_t end) { return begin << 32 | end; }
+constexpr std::uint64_t beginOf(std::uint64_t bounds) { return bounds >> 32; }
+constexpr std::uint64_t endOf(std::uint64_t bounds) { return bounds & 0xffffffffu; }
+} // namespace
+
+void AffinityScheduler::reset(std::int64_t nItems, int nThreads)
+{
+    if (nThreads < 1 || nItems < 0 || nItems > std::numeric_limits<std::uint32_t>::max())
+        throw Error("AffinityScheduler: " + std::to_string(nItems) + " items for " + std::to_string(nThreads) + " threads");
+    if (nThreads != nThreads_) {
+        ranges_ = std::make_unique<Range[]>(nThreads);
+        nThreads_ = nThreads;
+    }
+    for (int t = 0; t < nThreads; ++t) {
+        const std::uint64_t begin = static_cast<std::uint64_t>(nItems) * t / nThreads;
+        const std::uint64_t end = static_cast<std::uint64_t>(nItems) * (t + 1) / nThreads;
+        ranges_[t].bounds.store(pack(begin, end), std::memory_order_relaxed);
+    }
+}
+
+bool AffinityScheduler::next(int thread, std::int64_t& item)
+{
+    // The ranges only hand out indices: the items' data is ordered by the barrier after the loop.
+    std::atomic<std::uint64_t>& own = ranges_[thread].bounds;
+    std::uint64_t bounds = own.load(std::memory_order_relaxed);
+    while (beginOf(bounds) < endOf(bounds)) {
+        if (own.compare_exchange_weak(bounds, pack(beginOf(bounds) + 1, endOf(bounds)), std::memory_order_relaxed)) {
+            item = static_cast<std::int64_t>(beginOf(bounds));
+            return true;
+        }
+    }
+    for (;;) {
+        int victim = -1;
+        std::uint64_t victimBounds = 0, most = 0;
+        for (int t = 0; t < nThreads_; ++t) {
+            const std::uint64_t b = ranges_[t].bounds.load(std::memory_order_relaxed);
+            if (endOf(b) > beginOf(b) && endOf(b) - beginOf(b) > most) {
+                most = endOf(b) - beginOf(b);
+                victim = t;
+                victimBounds = b;
+            }
+        }
+        if (victim < 0) return false;
+        if (ranges_[victim].bounds.compare_exchange_weak(victimBounds, pack(beginOf(victimBounds), endOf(victimBounds) - 1),
+                                                         std::memory_order_relaxed)) {
+            item = static_cast<std::int64_t>(endOf(victimBounds) - 1);
+            return true;
+        }
+    }
+}
+
+} // namespace periSlide

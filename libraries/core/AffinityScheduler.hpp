@@ -1,0 +1,37 @@
+#pragma once
+// Work sharing with affinity, for a loop that runs again and again over the same items (every time
+// step). The items 0..n-1 are split into one contiguous range per thread, as a static schedule
+// splits them, so that each thread works on the same items (and their data stays in its core's
+// caches) from one step to the next; a thread that has finished its range takes items from the
+// back of the range with the most left (work stealing), so that a slower or busier core does not
+// hold the others up, as it does with a static schedule. A dynamic schedule balances too, but hands
+// the items to the threads in a new order every step: on the 2-core VM of the benchmarks the
+// solver's step was 13 % slower with it than with a static schedule (both cores equally fast).
+//
+// Which thread processes an item changes nothing in the results as long as items write disjoint
+// data, as the solver's do.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+
+namespace periSlide {
+
+class AffinityScheduler {
+public:
+    /// Before each loop, by one thread, with the number of threads that will call next().
+    void reset(std::int64_t nItems, int nThreads);
+    /// The next item for thread `thread` (0 <= thread < nThreads): the next of its own range, else
+    /// the last of the range with the most left; false when no item is left.
+    bool next(int thread, std::int64_t& item);
+
+private:
+    // One cache line per range, so that the threads' claims do not contend for one line.
+    struct alignas(64) Range {
+        std::atomic<std::uint64_t> bounds; // begin in the high 32 bits, end in the low 32 bits
+    };
+    std::unique_ptr<Range[]> ranges_;
+    int nThreads_ = 0;
+};
+
+} // namespace periSlide

@@ -1,0 +1,65 @@
+// AffinityScheduler: every item handed out exactly once, each thread first through its own
+// contiguous range (the static split), then stealing from the back of the fullest range.
+
+#include "core/AffinityScheduler.hpp"
+#include "core/Error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+using namespace periSlide;
+
+TEST(AffinityScheduler, OwnRangeFirstThenTheBackOfTheFullest)
+{
+    AffinityScheduler s;
+    s.reset(10, 3); // the static split: [0, 3), [3, 6), [6, 10)
+    std::int64_t item = -1;
+    std::vector<std::int64_t> got;
+    ASSERT_TRUE(s.next(1, item));
+    EXPECT_EQ(item, 3);
+    while (s.next(0, item)) got.push_back(item);
+    // Its own 0, 1, 2; then the back of the fullest, ties to the lower thread: thread 2's [6, 10)
+    // (4 left, thread 1's [4, 6) 2) gives 9 and 8; then 2 and 2 left: 5 of thread 1; then 7 of
+    // thread 2 (2 against 1), 4 of thread 1 (a tie), 6 of thread 2.
+    const std::vector<std::int64_t> expected = {0, 1, 2, 9, 8, 5, 7, 4, 6};
+    EXPECT_EQ(got, expected);
+    EXPECT_FALSE(s.next(1, item));
+    EXPECT_FALSE(s.next(2, item));
+    // Reused for the next loop: the same split again.
+    s.reset(4, 2);
+    ASSERT_TRUE(s.next(1, item));
+    EXPECT_EQ(item, 2);
+    s.reset(0, 2);
+    EXPECT_FALSE(s.next(0, item));
+    EXPECT_THROW(s.reset(4, 0), Error);
+}
+
+TEST(AffinityScheduler, ConcurrentThreadsGetEveryItemOnceAndAFastOneTakesOverASlowOnesItems)
+{
+    constexpr int nItems = 2000;
+    AffinityScheduler s;
+    for (int round = 0; round < 20; ++round) {
+        s.reset(nItems, 2);
+        std::vector<std::atomic<int>> claimed(nItems);
+        std::atomic<int> byFast{0};
+        auto work = [&](int thread) {
+            std::int64_t item;
+            while (s.next(thread, item)) {
+                ++claimed[item];
+                if (thread == 1) std::this_thread::sleep_for(std::chrono::microseconds(50)); // the slow one
+                else ++byFast;
+            }
+        };
+        std::thread slow(work, 1);
+        work(0);
+        slow.join();
+        for (int i = 0; i < nItems; ++i) ASSERT_EQ(claimed[i].load(), 1) << "item " << i << ", round " << round;
+        // The slow thread needs at least 50 us an item: in the time the fast one takes for all
+        // of its half and more, it manages few of its own.
+        EXPECT_GT(byFast.load(), nItems / 2) << "round " << round;
+    }
+}
