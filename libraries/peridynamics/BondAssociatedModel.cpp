@@ -502,8 +502,8 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
                                                 BondState<Dim>& state, double* ap, std::size_t apStride, bool& inverted) const
 {
     // The Hughes-Winget update (eq. 37-46, as in constitutive/HughesWinget.hpp) and P = sigma cof F
-    // for `stressLanes` bonds of one particle at once, structure of arrays, so that it vectorises; then
-    // the material's batch update. Padding stressLanes compute garbage that is never stored.
+    // for `stressLanes` consecutive bonds at once, structure of arrays, so that it vectorises; then
+    // the material's batch update. Padding lanes compute garbage that is never stored.
         ConstitutiveModel::Batch batch;
     batch.count = count;
     double Fn[4][stressLanes], Fo[4][stressLanes];
@@ -523,12 +523,18 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
     } else {
         for (int c = 0; c < stressLanes; ++c) live[c] = c < count && state.intact[b0 + c] ? 1.0 : 0.0;
     }
-    // Structure of arrays: stressLanes past `count` read the next bonds (or the padding), never stored.
-    for (int k = 0; k < 6; ++k) {
+    static constexpr int inPlaneAndZz[4] = {0, 1, 3, 5}; // xx xy yy zz of xx xy xz yy yz zz
+    // Structure of arrays: lanes past `count` read the next bonds (or the padding), never stored.
+    // The out-of-plane shears sigma_xz, sigma_yz are zero in plane strain (they start at zero, and
+    // with zero xz, yz strain increments and a rotation about z no update makes them anything
+    // else): neither read nor written here, which saves a sixth of the state's traffic.
+    for (const int k : inPlaneAndZz) {
         const double* s = state.stress.data() + k * st + b0;
 #pragma omp simd
         for (int c = 0; c < stressLanes; ++c) batch.stress[k][c] = s[c];
     }
+#pragma omp simd
+    for (int c = 0; c < stressLanes; ++c) batch.stress[2][c] = batch.stress[4][c] = 0.0;
     // F(i, j) at (i * 2 + j) * stride: xx, xy, yx, yy; Fo/Fn use the order xx, yx, xy, yy (the new
     // F is (i * 2 + j) like the state). Lanes that are not live get F = I before and after: a zero
     // increment, so that the material computes something finite there.
@@ -544,7 +550,7 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
         }
     }
     // Broken bonds go through the material with their internal variables in a scratch copy, so
-    // that nothing of theirs is updated; padding stressLanes' q are never read.
+    // that nothing of theirs is updated; padding lanes' q are never read.
     double brokenQ[stressLanes][maxInternalVariables];
     for (int c = 0; c < stressLanes; ++c) {
         const std::int64_t b = b0 + (c < count ? c : 0);
@@ -608,7 +614,7 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
 #pragma omp simd
             for (int c = 0; c < stressLanes; ++c) f[c] = Fn[k][c];
         }
-        for (int k = 0; k < 6; ++k) {
+        for (const int k : inPlaneAndZz) {
             double* s = state.stress.data() + k * st + b0;
 #pragma omp simd
             for (int c = 0; c < stressLanes; ++c) s[c] = batch.stress[k][c];
@@ -623,7 +629,7 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
             continue;
         }
         for (int k = 0; k < 4; ++k) state.F[fromSoA[k] * st + b] = Fn[k][c];
-        for (int k = 0; k < 6; ++k) state.stress[k * st + b] = batch.stress[k][c];
+        for (const int k : inPlaneAndZz) state.stress[k * st + b] = batch.stress[k][c];
         if (bad && !(Fn[0][c] * Fn[3][c] - Fn[2][c] * Fn[1][c] > 0)) inverted = true;
     }
 }
