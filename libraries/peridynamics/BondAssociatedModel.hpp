@@ -98,8 +98,8 @@ private:
     using Base::material_, Base::stressUpdate_, Base::properties_, Base::X_, Base::volume_, Base::families_, Base::bondVolume_,
         Base::influence_, Base::maxFamily_, Base::gatherForces;
     static constexpr int lanes = 8; // doubles of one vector of the pair products
-    // Bonds updated together by the stress update (two vectors with 16: two independent chains of
-    // divisions and square roots, whose latency one alone leaves exposed).
+    // Bonds updated together by the stress update (16: two vectors, two independent chains of
+    // divisions, whose latency one alone leaves exposed).
     static constexpr int stressLanes = ConstitutiveModel::lanes;
     // Bonds per pass of the two pair-block products, in vectors of `lanes`: where the CPU has 32
     // vector registers (AVX-512), groups * Dim^2 independent accumulators (16 in 2D, 18 in 3D)
