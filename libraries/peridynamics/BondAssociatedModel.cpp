@@ -483,9 +483,18 @@ void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, 
         }
     }
     bool inverted = false;
-    for (std::int64_t b = first; b < last; b += stressLanes)
+    for (std::int64_t b = first; b < last; b += stressLanes) {
+        // The stress and F rows of the batch after next, into L1: the update's loads of them were
+        // its hottest instructions (the rows come from beyond L2; 3 % a step measured). A prefetch
+        // past the arrays' end never faults.
+        const std::int64_t ahead = b + 2 * stressLanes;
+        for (const int k : {0, 1, 3, 5})
+            for (int line = 0; line < stressLanes; line += 8) __builtin_prefetch(state.stress.data() + k * state.stride + ahead + line, 1, 3);
+        for (int k = 0; k < Dim * Dim; ++k)
+            for (int line = 0; line < stressLanes; line += 8) __builtin_prefetch(state.F.data() + k * state.stride + ahead + line, 1, 3);
         planeStrainLanes(b, static_cast<int>(std::min<std::int64_t>(stressLanes, last - b)), Fnew + (b - first), chunkStride_, state,
                          ap + (b - first), chunkStride_, inverted);
+    }
     for (std::size_t A = A0; A < A1; ++A) {
         invertedFlag_[A] = 0;
         if (live[A - A0]) forceStatesFromStress(A, pairBlockOf(A, scratch), ap + (families_.offsets[A] - first), chunkStride_);
