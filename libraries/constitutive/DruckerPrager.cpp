@@ -466,31 +466,39 @@ void DruckerPrager::integrateEight(Batch& b, int first) const
     const Lanes scale = sN + absolute(Ac) + absolute(Bp) + diagonal;
     const LaneMask elasticOk = (fTrial + margin * scale <= 0.0) & (pl + margin * diagonal <= cutoff);
 
-    // The closed-form cone return (psi's B from the cached coefficients, as coefficients() gives it).
-    const LaneMask psiIsPhi0 = psiN == phiDict;
-    const LaneMask psiCached = psiIsPhi0 | (psiN == psiDict);
-    const Lanes Bpsi = select(psiIsPhi0, splat(atPhi0.B), splat(atPsi0.B));
-    const Lanes dgammaApex = sN / twoMu;
-    const Lanes apexTerm = B * K * Bpsi * dgammaApex;
-    const Lanes rApex = sN - twoMu * dgammaApex - (Ac - B * (pl - K * Bpsi * dgammaApex));
-    const Lanes dgamma = fTrial / (twoMu + B * K * Bpsi);
-    const Lanes pReturned = pl - dgamma * K * Bpsi;
-    const LaneMask plastic = (closedFormCone ? ~LaneMask{} : LaneMask{}) & psiCached & (fTrial - margin * scale > 0.0);
-    const Lanes apexMargin = margin * (scale + absolute(apexTerm));
-    const LaneMask coneOk = plastic & (sN > 0.0) & (rApex + apexMargin < 0.0) &
-                            (pReturned + margin * (diagonal + absolute(pReturned)) <= cutoff);
-    // Beyond the apex (the scalar code's test r(dgamma_apex) > 0; B > 0 there): p = A c / B, s = 0.
-    const Lanes pApex = Ac / select(B > 0.0, B, splat(1.0));
-    const LaneMask apexOk = plastic & (B > 0.0) & (rApex - apexMargin > 0.0) & (pApex + margin * absolute(pApex) <= cutoff);
-    const Lanes factor = 1.0 - dgamma * twoMu / select(sN > 0.0, sN, splat(1.0)); // eq. 35
-    // (The three are exclusive: f > 0 or not, beyond the apex or not.)
-    const Lanes zero = splat(0.0);
-    store(select(coneOk, factor * sxx + pReturned, select(apexOk, pApex, txx)), b.stress[0] + first);
-    store(select(coneOk, factor * syy + pReturned, select(apexOk, pApex, tyy)), b.stress[3] + first);
-    store(select(coneOk, factor * szz + pReturned, select(apexOk, pApex, tzz)), b.stress[5] + first);
-    store(select(coneOk, factor * txy, select(apexOk, zero, txy)), b.stress[1] + first);
-    store(select(coneOk, factor * txz, select(apexOk, zero, txz)), b.stress[2] + first);
-    store(select(coneOk, factor * tyz, select(apexOk, zero, tyz)), b.stress[4] + first);
+    // A batch whose live lanes are all elastic ends here (no division of the returns for it):
+    // the trial stress is the new stress, the same bits as the selects below give.
+    LaneMask coneOk{}, apexOk{};
+    Lanes dgamma{}, dgammaApex{};
+    if (!anyLane(~elasticOk & active)) {
+        for (int k = 0; k < 6; ++k) store(t[k], b.stress[k] + first);
+    } else {
+        // The closed-form cone return (psi's B from the cached coefficients, as coefficients() gives it).
+        const LaneMask psiIsPhi0 = psiN == phiDict;
+        const LaneMask psiCached = psiIsPhi0 | (psiN == psiDict);
+        const Lanes Bpsi = select(psiIsPhi0, splat(atPhi0.B), splat(atPsi0.B));
+        dgammaApex = sN / twoMu;
+        const Lanes apexTerm = B * K * Bpsi * dgammaApex;
+        const Lanes rApex = sN - twoMu * dgammaApex - (Ac - B * (pl - K * Bpsi * dgammaApex));
+        dgamma = fTrial / (twoMu + B * K * Bpsi);
+        const Lanes pReturned = pl - dgamma * K * Bpsi;
+        const LaneMask plastic = (closedFormCone ? ~LaneMask{} : LaneMask{}) & psiCached & (fTrial - margin * scale > 0.0);
+        const Lanes apexMargin = margin * (scale + absolute(apexTerm));
+        coneOk = plastic & (sN > 0.0) & (rApex + apexMargin < 0.0) &
+                 (pReturned + margin * (diagonal + absolute(pReturned)) <= cutoff);
+        // Beyond the apex (the scalar code's test r(dgamma_apex) > 0; B > 0 there): p = A c / B, s = 0.
+        const Lanes pApex = Ac / select(B > 0.0, B, splat(1.0));
+        apexOk = plastic & (B > 0.0) & (rApex - apexMargin > 0.0) & (pApex + margin * absolute(pApex) <= cutoff);
+        const Lanes factor = 1.0 - dgamma * twoMu / select(sN > 0.0, sN, splat(1.0)); // eq. 35
+        // (The three are exclusive: f > 0 or not, beyond the apex or not.)
+        const Lanes zero = splat(0.0);
+        store(select(coneOk, factor * sxx + pReturned, select(apexOk, pApex, txx)), b.stress[0] + first);
+        store(select(coneOk, factor * syy + pReturned, select(apexOk, pApex, tyy)), b.stress[3] + first);
+        store(select(coneOk, factor * szz + pReturned, select(apexOk, pApex, tzz)), b.stress[5] + first);
+        store(select(coneOk, factor * txy, select(apexOk, zero, txy)), b.stress[1] + first);
+        store(select(coneOk, factor * txz, select(apexOk, zero, txz)), b.stress[2] + first);
+        store(select(coneOk, factor * tyz, select(apexOk, zero, tyz)), b.stress[4] + first);
+    }
     const LaneMask returned = coneOk | apexOk;
     const LaneMask scalarLane = ~(elasticOk | returned) & active; // (padding lanes: never)
 
