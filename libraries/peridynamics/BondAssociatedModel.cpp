@@ -561,12 +561,17 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
     // Broken bonds go through the material with their internal variables in a scratch copy, so
     // that nothing of theirs is updated; padding lanes' q are never read.
     double brokenQ[stressLanes][maxInternalVariables];
-    for (int c = 0; c < stressLanes; ++c) {
-        const std::int64_t b = b0 + (c < count ? c : 0);
-        batch.q[c] = state.internal.data() + b * state.nInternal;
-        if (c < count && live[c] == 0.0) {
-            std::copy(batch.q[c], batch.q[c] + state.nInternal, brokenQ[c]);
-            batch.q[c] = brokenQ[c];
+    double* const q0 = state.internal.data() + b0 * state.nInternal;
+    if (allLive) {
+#pragma omp simd
+        for (int c = 0; c < stressLanes; ++c) batch.q[c] = q0 + c * state.nInternal;
+    } else {
+        for (int c = 0; c < stressLanes; ++c) {
+            batch.q[c] = q0 + (c < count ? c : 0) * state.nInternal;
+            if (c < count && live[c] == 0.0) {
+                std::copy(batch.q[c], batch.q[c] + state.nInternal, brokenQ[c]);
+                batch.q[c] = brokenQ[c];
+            }
         }
     }
     int bad = 0;
