@@ -36,6 +36,9 @@ inline Eigen::Matrix<double, Dim, Dim> firstPiolaKirchhoff(const Eigen::Matrix3d
     return sigma.template topLeftCorner<Dim, Dim>() * cof;
 }
 
+// The stress components a plane-strain bond carries, of xx xy xz yy yz zz: sigma_xz = sigma_yz = 0.
+constexpr int inPlaneAndZz[4] = {0, 1, 3, 5};
+
 // One vector of 8 doubles (GCC vector extension: one AVX-512 register, or pieces of narrower
 // ones), for the pair products below.
 using LaneVector = double __attribute__((vector_size(8 * sizeof(double))));
@@ -488,10 +491,10 @@ void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, 
         // its hottest instructions (the rows come from beyond L2; 3 % a step measured). A prefetch
         // past the arrays' end never faults.
         const std::int64_t ahead = b + 2 * stressLanes;
-        for (const int k : {0, 1, 3, 5})
-            for (int line = 0; line < stressLanes; line += 8) __builtin_prefetch(state.stress.data() + k * state.stride + ahead + line, 1, 3);
-        for (int k = 0; k < Dim * Dim; ++k)
-            for (int line = 0; line < stressLanes; line += 8) __builtin_prefetch(state.F.data() + k * state.stride + ahead + line, 1, 3);
+        for (int line = 0; line < stressLanes; line += 8) {
+            for (const int k : inPlaneAndZz) __builtin_prefetch(state.stress.data() + k * state.stride + ahead + line, 1, 3);
+            for (int k = 0; k < Dim * Dim; ++k) __builtin_prefetch(state.F.data() + k * state.stride + ahead + line, 1, 3);
+        }
         planeStrainLanes(b, static_cast<int>(std::min<std::int64_t>(stressLanes, last - b)), Fnew + (b - first), chunkStride_, state,
                          ap + (b - first), chunkStride_, inverted);
     }
@@ -513,11 +516,11 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
     // The Hughes-Winget update (eq. 37-46, as in constitutive/HughesWinget.hpp) and P = sigma cof F
     // for `stressLanes` consecutive bonds at once, structure of arrays, so that it vectorises; then
     // the material's batch update. Padding lanes compute garbage that is never stored.
-        ConstitutiveModel::Batch batch;
+    ConstitutiveModel::Batch batch;
     batch.count = count;
     double Fn[4][stressLanes], Fo[4][stressLanes];
     const std::size_t st = state.stride;
-    // Lanes that are updated: intact bonds of this particle (not padding, not broken). A double
+    // Lanes that are updated: intact bonds (not padding, not broken). A double
     // flag (1 or 0), so that the selects below compare values as wide as the data and vectorise.
     // The common case, all bonds intact, from 8-byte reads of the flags and one vector fill
     // (flags written lane by lane and then read as a vector stall the load: store forwarding).
@@ -532,7 +535,6 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
     } else {
         for (int c = 0; c < stressLanes; ++c) live[c] = c < count && state.intact[b0 + c] ? 1.0 : 0.0;
     }
-    static constexpr int inPlaneAndZz[4] = {0, 1, 3, 5}; // xx xy yy zz of xx xy xz yy yz zz
     // Structure of arrays: lanes past `count` read the next bonds (or the padding), never stored.
     // The out-of-plane shears sigma_xz, sigma_yz are zero in plane strain (they start at zero, and
     // with zero xz, yz strain increments and a rotation about z no update makes them anything
