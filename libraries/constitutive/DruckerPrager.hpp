@@ -174,7 +174,7 @@ public:
     /// (The using-declaration keeps any other overload of the base, e.g. a batched one, visible.)
     using ConstitutiveModel::integrate;
     void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, double* q) const override;
-    /// The same update for up to `lanes` bonds (the vectorised 2D kernel), all lanes at once in
+    /// The same update for up to `lanes` bonds (the vectorised 2D kernel), eight lanes at a time in
     /// SIMD registers (GCC vector extensions; AVX-512 gathers of the internal variables where the
     /// target has them): the strength of each bond, the elastic predictor, ||s_tr||, the yield /
     /// cut-off check and, without hardening (Hc = Hphi = Hpsi = 0), the closed-form return to the

@@ -1,5 +1,6 @@
 #include "core/AtomicFile.hpp"
 
+#include "core/DeferredPublication.hpp"
 #include "core/Error.hpp"
 
 #include <cstdio>
@@ -30,19 +31,32 @@ void writeFileAtomically(const std::filesystem::path& path, const std::function<
             out.flush();
             if (!out) throw IOError(path.string(), "writing failed (disk full?)");
         }
-        // Make the data durable before the rename publishes it.
-        int fd = ::open(tmp.c_str(), O_RDONLY);
-        if (fd >= 0) {
-            ::fsync(fd);
-            ::close(fd);
-        }
-        std::error_code ec;
-        fs::rename(tmp, path, ec);
-        if (ec) throw IOError(path.string(), "cannot rename the temporary file into place: " + ec.message());
     } catch (...) {
         std::error_code ignored;
         fs::remove(tmp, ignored);
         throw;
+    }
+    if (DeferredPublication* later = DeferredPublication::current()) {
+        later->add(tmp, path);
+        return;
+    }
+    publishTemporaryFile(tmp, path);
+}
+
+void publishTemporaryFile(const std::filesystem::path& temporary, const std::filesystem::path& path)
+{
+    // Make the data durable before the rename publishes it.
+    int fd = ::open(temporary.c_str(), O_RDONLY);
+    if (fd >= 0) {
+        ::fsync(fd);
+        ::close(fd);
+    }
+    std::error_code ec;
+    std::filesystem::rename(temporary, path, ec);
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw IOError(path.string(), "cannot rename the temporary file into place: " + ec.message());
     }
 }
 

@@ -1,6 +1,7 @@
 #include "peridynamics/ExplicitSolver.hpp"
 
 #include "core/AtomicFile.hpp"
+#include "core/DeferredPublication.hpp"
 #include "core/FoamFile.hpp"
 
 #include <omp.h>
@@ -8,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <memory>
 #include <numbers>
 
 namespace periSlide {
@@ -217,9 +219,15 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
     const auto wall0 = std::chrono::steady_clock::now();
     const std::int64_t firstStep = s.step;
     std::int64_t lastWritten = -1;
+    // A write time's files reach the disk in the background while the steps go on; the next write
+    // time (and the end of the run) waits for them first, and reports a failure of theirs.
+    std::unique_ptr<DeferredPublication> publishing;
     auto writeNow = [&]() {
         if (!c || lastWritten == s.step) return;
+        if (publishing) publishing->wait();
+        publishing = std::make_unique<DeferredPublication>();
         write(*c, timeName(s.step * dt, timePrecision), s.step * dt, log);
+        publishing->publishInBackground();
         lastWritten = s.step;
     };
     std::int64_t announced = -1;
@@ -270,6 +278,7 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
         if (s.step % writeEvery == 0) writeNow();
     }
     writeNow();
+    if (publishing) publishing->wait();
     model_.useStressUpdate(nullptr); // the material itself again, whichever stage the run ended in
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const double steps = static_cast<double>(s.step - firstStep);

@@ -1,0 +1,47 @@
+#pragma once
+// Atomic writes whose wait for the disk leaves the writer's path. While a DeferredPublication is
+// open on a thread, writeFileAtomically() on that thread writes each file's temporary copy as
+// always and leaves the rest (fsync, then the rename that publishes the file) to
+// publishInBackground(), which does it on a background thread, file by file in the order written.
+// The solver's time steps go on meanwhile (a write time of the seismic-slope tutorial, 17 files,
+// waited about 18 ms for the disk on the project's VM; 65 write times a run).
+// What a killed process leaves: the files published so far, the hidden temporary copies
+// (.name.tmpPID) of the others, and every older file untouched. The solver writes
+// restart/restartProperties last, and resumes only from a restart/ that has it: a restart is read
+// complete and on disk, or not at all.
+
+#include <exception>
+#include <filesystem>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace periSlide {
+
+class DeferredPublication {
+public:
+    /// Opens it on this thread (at most one at a time on a thread: an Error otherwise).
+    DeferredPublication();
+    /// Publishes what is complete and waits for it; an error of that is dropped here (wait() reports it).
+    ~DeferredPublication();
+    DeferredPublication(const DeferredPublication&) = delete;
+    DeferredPublication& operator=(const DeferredPublication&) = delete;
+
+    /// Closes it on this thread and publishes the files written since it was opened, in the background.
+    void publishInBackground();
+    /// Waits until they are published; rethrows the first error (an IOError naming the file).
+    void wait();
+
+    /// The publication open on this thread, or nullptr.
+    static DeferredPublication* current();
+    /// For writeFileAtomically: the complete, closed temporary file `temporary` is to become `path`.
+    void add(std::filesystem::path temporary, std::filesystem::path path);
+
+private:
+    std::vector<std::pair<std::filesystem::path, std::filesystem::path>> files_;
+    std::thread worker_;
+    std::exception_ptr error_;
+    bool open_ = true;
+};
+
+} // namespace periSlide
