@@ -66,6 +66,21 @@ inline void pairProduct(const double* __restrict rows, int rowStride, const doub
         for (int ij = 0; ij < Components; ++ij) std::memcpy(out[h][ij], &acc[h][ij], sizeof(LaneVector));
 }
 
+// pairProduct<g, Components> for a run-time g <= Groups: the last pass of a family takes only the
+// vectors its bonds reach (rows are padded to one vector, not to a whole pass).
+template <int Groups, int Components>
+inline void pairProductOfGroups(int g, const double* __restrict rows, int rowStride, const double* __restrict rhs,
+                                std::size_t rhsStride, int nRows, double (*out)[Components][8])
+{
+    if constexpr (Groups > 1) {
+        if (g < Groups) {
+            pairProductOfGroups<Groups - 1, Components>(g, rows, rowStride, rhs, rhsStride, nRows, out);
+            return;
+        }
+    }
+    pairProduct<Groups, Components>(rows, rowStride, rhs, rhsStride, nRows, out);
+}
+
 } // namespace
 
 template <int Dim>
@@ -338,10 +353,11 @@ void BondAssociatedModel<Dim>::deformationGradients(std::size_t A, const std::ve
     for (int k0 = 0; k0 < n; k0 += passLanes) {
         // Eq. 14 for `passLanes` bonds at once: N_xi(i, j) = sum_xi' W(xi, xi') Y_i<xi'> xi'_j, the
         // accumulators held in registers, each sum in the order of the family.
+        const int g = std::min(groups, (nPad - k0) / lanes);
         double acc[groups][D2][lanes];
-        pairProduct<groups, D2>(wT + k0, nPad, z, nPad, n, acc);
-        // Eq. 13: F_xi = N_xi K_xi^-1 (the pass's padding lanes too: zero K^-1 rows, F = 0 there).
-        for (int h = 0; h < groups; ++h)
+        pairProductOfGroups<groups, D2>(g, wT + k0, nPad, z, nPad, n, acc);
+        // Eq. 13: F_xi = N_xi K_xi^-1 (the padding lanes too: zero K^-1 rows, F = 0 there).
+        for (int h = 0; h < g; ++h)
 #pragma omp simd
             for (int c = 0; c < lanes; ++c) {
                 const int k = k0 + h * lanes + c;
@@ -384,9 +400,10 @@ void BondAssociatedModel<Dim>::forceStatesFromStress(std::size_t A, const double
             }
     }
     for (int k0 = 0; k0 < n; k0 += passLanes) {
+        const int g = std::min(groups, (nPad - k0) / lanes);
         double sum[groups][D2][lanes];
-        pairProduct<groups, D2>(w + k0, nPad, ap, apStride, n, sum);
-        for (int h = 0; h < groups && k0 + h * lanes < n; ++h) {
+        pairProductOfGroups<groups, D2>(g, w + k0, nPad, ap, apStride, n, sum);
+        for (int h = 0; h < g && k0 + h * lanes < n; ++h) {
             const int kh = k0 + h * lanes;
             double t[Dim][lanes];
 #pragma omp simd

@@ -111,7 +111,8 @@ private:
 #endif
     static constexpr int passLanes = groups * lanes;
     static constexpr int maxInternalVariables = 16; // per bond, for the scratch copies of broken bonds
-    static int padded(int n) { return (n + passLanes - 1) / passLanes * passLanes; }
+    // Rows padded to whole vectors (a pass takes as many of them as it reaches, up to `groups`).
+    static int padded(int n) { return (n + lanes - 1) / lanes * lanes; }
     void computeShapeTensors(std::size_t A, const std::vector<std::uint8_t>& intact);
     // Doubles of the pair block of a particle with n bonds: W in both orders (2 n nPad), K_xi^-1
     // (Dim^2 nPad) and xi (Dim nPad), each row zero-padded to nPad.
