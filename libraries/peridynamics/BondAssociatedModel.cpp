@@ -36,6 +36,15 @@ inline Eigen::Matrix<double, Dim, Dim> firstPiolaKirchhoff(const Eigen::Matrix3d
     return sigma.template topLeftCorner<Dim, Dim>() * cof;
 }
 
+// Bit c set for the lanes c < count whose flag is set.
+std::uint32_t invertedLanes(const double* flag, int count)
+{
+    std::uint32_t mask = 0;
+    for (int c = 0; c < count; ++c)
+        if (flag[c] != 0.0) mask |= std::uint32_t{1} << c;
+    return mask;
+}
+
 // The stress components a plane-strain bond carries, of xx xy xz yy yz zz: sigma_xz = sigma_yz = 0.
 constexpr int inPlaneAndZz[4] = {0, 1, 3, 5};
 
@@ -443,7 +452,7 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
     if constexpr (Dim == 2) {
         if (update && variational) {
             for (int k = 0; k < n; k += stressLanes)
-                planeStrainLanes(o + k, std::min(stressLanes, n - k), Fnew + k, fs, state, ap + k, fs, inverted);
+                if (planeStrainLanes(o + k, std::min(stressLanes, n - k), Fnew + k, fs, state, ap + k, fs) != 0) inverted = true;
             forceStatesFromStress(A, block, ap, fs);
             return;
         }
@@ -502,33 +511,33 @@ void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, 
             for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b) t_[b].setZero();
         }
     }
-    bool inverted = false;
+    for (std::size_t A = A0; A < A1; ++A) invertedFlag_[A] = 0;
+    std::size_t owner = A0; // of the bonds below: the particles' bonds are consecutive
     for (std::int64_t b = first; b < last; b += stressLanes) {
         // The stress and F rows of the batch after next, into L1: the update's loads of them were
-        // its hottest instructions (the rows come from beyond L2; 3 % a step measured). A prefetch
-        // past the arrays' end never faults.
-        const std::int64_t ahead = b + 2 * stressLanes;
+        // its hottest instructions (the rows come from beyond L2; 3 % a step measured). Within the
+        // rows (each is nBonds + stressLanes long).
+        const std::int64_t ahead = std::min<std::int64_t>(b + 2 * stressLanes, static_cast<std::int64_t>(state.stride) - stressLanes);
         for (int line = 0; line < stressLanes; line += 8) {
             for (const int k : inPlaneAndZz) __builtin_prefetch(state.stress.data() + k * state.stride + ahead + line, 1, 3);
             for (int k = 0; k < Dim * Dim; ++k) __builtin_prefetch(state.F.data() + k * state.stride + ahead + line, 1, 3);
         }
-        planeStrainLanes(b, static_cast<int>(std::min<std::int64_t>(stressLanes, last - b)), Fnew + (b - first), chunkStride_, state,
-                         ap + (b - first), chunkStride_, inverted);
+        const std::uint32_t inverted = planeStrainLanes(b, static_cast<int>(std::min<std::int64_t>(stressLanes, last - b)),
+                                                        Fnew + (b - first), chunkStride_, state, ap + (b - first), chunkStride_);
+        // The particles of the lanes that inverted (rare): the bond's owner.
+        for (int c = 0; inverted != 0 && c < stressLanes; ++c) {
+            if (!(inverted >> c & 1u)) continue;
+            while (families_.offsets[owner + 1] <= b + c) ++owner;
+            invertedFlag_[owner] = 1;
+        }
     }
-    for (std::size_t A = A0; A < A1; ++A) {
-        invertedFlag_[A] = 0;
-        if (live[A - A0]) forceStatesFromStress(A, pairBlockOf(A, scratch), ap + (families_.offsets[A] - first), chunkStride_);
-    }
-    if (!inverted) return;
-    // Which particles: those with an intact bond whose new F_xi (now in the state) has det <= 0.
     for (std::size_t A = A0; A < A1; ++A)
-        for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b)
-            if (state.intact[b] && !(state.deformationGradient(b).determinant() > 0)) invertedFlag_[A] = 1;
+        if (live[A - A0]) forceStatesFromStress(A, pairBlockOf(A, scratch), ap + (families_.offsets[A] - first), chunkStride_);
 }
 
 template <int Dim>
-void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, const double* F, std::size_t fStride,
-                                                BondState<Dim>& state, double* ap, std::size_t apStride, bool& inverted) const
+std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, const double* F, std::size_t fStride,
+                                                         BondState<Dim>& state, double* ap, std::size_t apStride) const
 {
     // The Hughes-Winget update (eq. 37-46, as in constitutive/HughesWinget.hpp) and P = sigma cof F
     // for `stressLanes` consecutive bonds at once, structure of arrays, so that it vectorises; then
@@ -594,6 +603,7 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
         }
     }
     int bad = 0;
+    double badLane[stressLanes]; // det F <= 0 (the live lanes' F; the others have F = I)
 #pragma omp simd reduction(| : bad)
     for (int c = 0; c < stressLanes; ++c) {
         const double fxx = Fn[0][c], fyx = Fn[1][c], fxy = Fn[2][c], fyy = Fn[3][c];
@@ -620,7 +630,8 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
         batch.stress[1][c] = (cs * cs - sn * sn) * sxy + cs * sn * (syy - sxx);
         batch.stress[2][c] = cs * sxz + sn * syz;
         batch.stress[4][c] = -sn * sxz + cs * syz;
-        bad |= (fxx * fyy - fxy * fyx > 0) ? 0 : 1;
+        badLane[c] = (fxx * fyy - fxy * fyx > 0) ? 0.0 : 1.0;
+        bad |= badLane[c] != 0.0 ? 1 : 0;
     }
     stressUpdate_->integrate(batch);                                      // eq. 43-44
     // P = sigma cof(F) (in-plane block), times the bond's energy share; zero where not live.
@@ -652,8 +663,7 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
 #pragma omp simd
             for (int c = 0; c < stressLanes; ++c) s[c] = batch.stress[k][c];
         }
-        if (bad) inverted = true;
-        return;
+        return bad ? invertedLanes(badLane, count) : 0;
     }
     for (int c = 0; c < count; ++c) {
         const std::int64_t b = b0 + c;
@@ -663,8 +673,8 @@ void BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, cons
         }
         for (int k = 0; k < 4; ++k) state.F[fromSoA[k] * st + b] = Fn[k][c];
         for (const int k : inPlaneAndZz) state.stress[k * st + b] = batch.stress[k][c];
-        if (bad && !(Fn[0][c] * Fn[3][c] - Fn[2][c] * Fn[1][c] > 0)) inverted = true;
     }
+    return bad ? invertedLanes(badLane, count) : 0;
 }
 
 template <int Dim> auto BondAssociatedModel<Dim>::forceDensity(std::size_t A) const -> Vec

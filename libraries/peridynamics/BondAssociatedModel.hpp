@@ -101,6 +101,7 @@ private:
     // Bonds updated together by the stress update (16: two vectors, two independent chains of
     // divisions, whose latency one alone leaves exposed).
     static constexpr int stressLanes = ConstitutiveModel::lanes;
+    static_assert(stressLanes <= 32, "planeStrainLanes returns its inverted lanes as 32 bits");
     // Bonds per pass of the two pair-block products, in vectors of `lanes`: where the CPU has 32
     // vector registers (AVX-512), groups * Dim^2 independent accumulators (16 in 2D, 18 in 3D)
     // keep both FMA units busy; with 16 registers one vector, as more would spill.
@@ -134,9 +135,10 @@ private:
     // update in one flat sweep; sets invertedFlag_ of them.
     void planeStrainChunk(std::size_t A0, std::size_t A1, const std::vector<Vec>& x, BondState<Dim>& state, double* scratch);
     // The Hughes-Winget and material update of the bonds b0..b0+count (count <= stressLanes) from their new
-    // F at F[ij * fStride + c], alpha P into ap[ij * apStride + c].
-    void planeStrainLanes(std::int64_t b0, int count, const double* F, std::size_t fStride, BondState<Dim>& state,
-                          double* ap, std::size_t apStride, bool& inverted) const;
+    // F at F[ij * fStride + c], alpha P into ap[ij * apStride + c]; returns the lanes (bit c: bond
+    // b0 + c) of intact bonds with det F_xi <= 0.
+    std::uint32_t planeStrainLanes(std::int64_t b0, int count, const double* F, std::size_t fStride, BondState<Dim>& state,
+                                   double* ap, std::size_t apStride) const;
     // Computes F_xi (and with `update` the stresses) and the force states; collects the particles
     // with an inverted bond into invertedParticles_.
     void runKernel(const std::vector<Vec>& x, BondState<Dim>& state, bool update);
@@ -144,7 +146,7 @@ private:
     std::size_t scratchSize() const;         // per thread, with planeStrainChunk's buffers
     static constexpr int chunkParticles = 32;
     AffinityScheduler chunkScheduler_;
-    std::size_t chunkStride_ = 0; // bonds of the largest chunk of particles, plus a pass or a batch of padding
+    std::size_t chunkStride_ = 0; // bonds of the largest chunk of particles, plus room for a whole last batch
 
     std::vector<Mat> Kinv_;               // per bond
     std::vector<Vec> m_;                  // force-state vector per bond (eq. 10 form)

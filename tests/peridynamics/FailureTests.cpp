@@ -174,16 +174,30 @@ TEST(Failure, OnlyTheParticlesWhoseBondsInvertFail)
     solver->initialiseAccelerations(Eigen::Vector2d::Zero());
     for (auto& x : s.x)
         if (x.x() < half) x.x() = 2 * half - x.x() + 100.0; // mirrored and moved clear of the other half
+    auto side = [&](std::size_t i) {
+        const double X = cloud.positions[i].x();
+        return X < half - horizon - 1e-9 ? -1 : X > half + horizon + 1e-9 ? 1 : 0;
+    };
+    // The kernel's own verdict first (failure would fail a missed particle through its neighbours).
+    {
+        auto bonds = s.bonds;
+        solver->model().updateBonds(s.x, bonds);
+        std::vector<int> flagged(cloud.size(), 0);
+        for (const std::size_t i : solver->model().invertedParticles()) flagged[i] = 1;
+        for (std::size_t i = 0; i < cloud.size(); ++i) {
+            if (side(i) == 0) continue;
+            EXPECT_EQ(flagged[i], side(i) < 0 ? 1 : 0) << "particle " << i << " at X = " << cloud.positions[i].x();
+        }
+    }
     solver->step(dt, 0.0, Eigen::Vector2d::Zero());
     const auto failed = failedParticles(solver->model().families(), s.bonds);
     int inside = 0, outside = 0;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
-        const double X = cloud.positions[i].x();
-        if (X < half - horizon - 1e-9) {
-            EXPECT_EQ(failed[i], 1.0) << "particle " << i << " at X = " << X;
+        if (side(i) < 0) {
+            EXPECT_EQ(failed[i], 1.0) << "particle " << i << " at X = " << cloud.positions[i].x();
             ++inside;
-        } else if (X > half + horizon + 1e-9) {
-            EXPECT_EQ(failed[i], 0.0) << "particle " << i << " at X = " << X;
+        } else if (side(i) > 0) {
+            EXPECT_EQ(failed[i], 0.0) << "particle " << i << " at X = " << cloud.positions[i].x();
             ++outside;
         }
     }
