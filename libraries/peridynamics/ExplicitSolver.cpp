@@ -313,7 +313,7 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
         extra += " " + variable;
     }
     writeRestart(dir / "restart", time);
-    log << "    wrote D U sigma damage" << extra << " and restart/ to " << dir.string() << "\n";
+    log << "    wrote D U sigma damage" << extra << " and restart/ to " << dir.string() << (DeferredPublication::current() ? " (synced to disk in the background)" : "") << "\n";
 }
 
 template <int Dim> void ExplicitSolver<Dim>::writeRestart(const std::filesystem::path& dir, double time) const
@@ -367,8 +367,17 @@ template <int Dim> void ExplicitSolver<Dim>::readRestart(const std::filesystem::
     s.a = fromVector3<Dim>(readField<Vector3>(dir / "a"));
     s.origin = fromVector3<Dim>(readField<Vector3>(dir / "origin"));
     const auto stress = readField<SymmTensor>(dir / "bondStress");
-    for (std::size_t b = 0; b < stress.size(); ++b)
+    if (stress.size() != model_.nBonds())
+        throw IOError((dir / "bondStress").string(), "restart state has " + std::to_string(stress.size()) + " bonds, this case " +
+                                                         std::to_string(model_.nBonds()));
+    for (std::size_t b = 0; b < stress.size(); ++b) {
+        // Plane strain has no out-of-plane shear, and its stress update relies on it (it neither
+        // reads nor writes sigma_xz, sigma_yz).
+        if (Dim == 2 && (stress[b].component[2] != 0.0 || stress[b].component[4] != 0.0))
+            throw IOError((dir / "bondStress").string(), "bond " + std::to_string(b) +
+                                                             " has an out-of-plane shear stress (xz or yz), impossible in plane strain");
         for (int k = 0; k < 6; ++k) s.bonds.stress[k * s.bonds.stride + b] = stress[b].component[k];
+    }
     auto internal = readField<double>(dir / "bondInternal");
     const auto intact = readField<label>(dir / "bondIntact");
     if (internal.size() != s.bonds.internal.size() || intact.size() != s.bonds.intact.size())
