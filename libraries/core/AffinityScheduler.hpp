@@ -1,7 +1,7 @@
 #pragma once
 // Work sharing with affinity, for a loop that runs again and again over the same items (every time
-// step). The items 0..n-1 are split into one contiguous range per thread, as a static schedule
-// splits them, so that each thread works on the same items (and their data stays in its core's
+// step). The items 0..n-1 are split into one contiguous range per thread (sizes within one of each
+// other, n t / T to n (t + 1) / T), so that each thread works on the same items (and their data stays in its core's
 // caches) from one step to the next; a thread that has finished its range takes items from the
 // back of the range with the most left (work stealing), so that a slower or busier core does not
 // hold the others up, as it does with a static schedule. A dynamic schedule balances too, but hands

@@ -3,7 +3,11 @@
 #include "core/DeferredPublication.hpp"
 #include "core/Error.hpp"
 
+#include <atomic>
+#include <cerrno>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fcntl.h>
 #include <fstream>
 #include <sstream>
@@ -22,7 +26,11 @@ void writeFileAtomically(const std::filesystem::path& path, const std::function<
     }
     // Same folder, so that the rename cannot cross file systems; pid in the name, so that two
     // processes writing the same case never share a temporary file.
-    fs::path tmp = (dir.empty() ? fs::path(".") : dir) / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+    // A count as well, so that two writes of one file before a DeferredPublication publishes them
+    // do not share one either.
+    static std::atomic<std::uint64_t> writes{0};
+    fs::path tmp = (dir.empty() ? fs::path(".") : dir) /
+                   ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(writes++));
     try {
         {
             std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -45,19 +53,21 @@ void writeFileAtomically(const std::filesystem::path& path, const std::function<
 
 void publishTemporaryFile(const std::filesystem::path& temporary, const std::filesystem::path& path)
 {
-    // Make the data durable before the rename publishes it.
-    int fd = ::open(temporary.c_str(), O_RDONLY);
-    if (fd >= 0) {
-        ::fsync(fd);
-        ::close(fd);
-    }
-    std::error_code ec;
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) {
+    auto fail = [&](const std::string& why) {
         std::error_code ignored;
         std::filesystem::remove(temporary, ignored);
-        throw IOError(path.string(), "cannot rename the temporary file into place: " + ec.message());
-    }
+        throw IOError(path.string(), why);
+    };
+    // Make the data durable before the rename publishes it (a file system that cannot sync, EINVAL,
+    // is taken as it is).
+    const int fd = ::open(temporary.c_str(), O_RDONLY);
+    if (fd < 0) fail("cannot reopen the temporary file to sync it: " + std::string(std::strerror(errno)));
+    const int synced = ::fsync(fd), syncError = errno;
+    ::close(fd);
+    if (synced != 0 && syncError != EINVAL) fail("cannot sync the file to disk: " + std::string(std::strerror(syncError)));
+    std::error_code ec;
+    std::filesystem::rename(temporary, path, ec);
+    if (ec) fail("cannot rename the temporary file into place: " + ec.message());
 }
 
 std::string readFileToString(const std::filesystem::path& path)

@@ -3,6 +3,9 @@
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
 
+#include <iostream>
+#include <system_error>
+
 namespace periSlide {
 
 namespace {
@@ -17,11 +20,14 @@ DeferredPublication::DeferredPublication()
 
 DeferredPublication::~DeferredPublication()
 {
+    // Reached without wait() when the writer leaves by an exception of its own: that one goes on,
+    // and a failure of the publication is said here (a destructor does not throw).
     try {
-        if (open_) publishInBackground();
-        if (worker_.joinable()) worker_.join();
+        wait();
+    } catch (const std::exception& e) {
+        std::cerr << "--> FILES NOT PUBLISHED: " << e.what() << std::endl;
     } catch (...) {
-        // (A destructor does not throw; wait() is where the caller learns of a failure.)
+        std::cerr << "--> FILES NOT PUBLISHED (unknown error)" << std::endl;
     }
 }
 
@@ -38,7 +44,7 @@ void DeferredPublication::publishInBackground()
     if (!open_) return;
     open_ = false;
     if (openOnThisThread == this) openOnThisThread = nullptr;
-    worker_ = std::thread([this] {
+    auto publishAll = [this] {
         // In the order written, each synced before its rename; after a failure the rest are not
         // published (their temporary copies removed), as a synchronous write would have stopped there.
         for (std::size_t i = 0; i < files_.size(); ++i) {
@@ -54,7 +60,12 @@ void DeferredPublication::publishInBackground()
             std::error_code ignored;
             std::filesystem::remove(files_[i].first, ignored);
         }
-    });
+    };
+    try {
+        worker_ = std::thread(publishAll);
+    } catch (const std::system_error&) {
+        publishAll(); // no thread to be had: here and now
+    }
 }
 
 void DeferredPublication::wait()

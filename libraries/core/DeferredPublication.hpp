@@ -6,7 +6,7 @@
 // The solver's time steps go on meanwhile (a write time of the seismic-slope tutorial, 17 files,
 // waited about 18 ms for the disk on the project's VM; 65 write times a run).
 // What a killed process leaves: the files published so far, the hidden temporary copies
-// (.name.tmpPID) of the others, and every older file untouched. The solver writes
+// (.name.tmpPID-N) of the others, and every older file untouched. The solver writes
 // restart/restartProperties last, and resumes only from a restart/ that has it: a restart is read
 // complete and on disk, or not at all.
 
@@ -22,7 +22,8 @@ class DeferredPublication {
 public:
     /// Opens it on this thread (at most one at a time on a thread: an Error otherwise).
     DeferredPublication();
-    /// Publishes what is complete and waits for it; an error of that is dropped here (wait() reports it).
+    /// Publishes what is complete and waits for it; a failure of that (when wait() was not called)
+    /// is written to std::cerr.
     ~DeferredPublication();
     DeferredPublication(const DeferredPublication&) = delete;
     DeferredPublication& operator=(const DeferredPublication&) = delete;

@@ -38,10 +38,36 @@ TEST(AffinityScheduler, OwnRangeFirstThenTheBackOfTheFullest)
     EXPECT_THROW(s.reset(4, 0), Error);
 }
 
+TEST(AffinityScheduler, ManyThreadsRacingForFewItemsGetEachOnce)
+{
+    // No work per item and more threads than cores, few items a range: the owners' and the
+    // thieves' claims collide on the same ranges all the time.
+    constexpr int nThreads = 6;
+    AffinityScheduler s;
+    for (int round = 0; round < 500; ++round) {
+        const int nItems = 1 + round % 37;
+        s.reset(nItems, nThreads);
+        std::vector<std::atomic<int>> claimed(nItems);
+        std::atomic<int> ready{0};
+        auto work = [&](int thread) {
+            ++ready;
+            while (ready.load() < nThreads) {
+            } // all start together
+            std::int64_t item;
+            while (s.next(thread, item)) ++claimed[item];
+        };
+        std::vector<std::thread> threads;
+        for (int t = 0; t < nThreads; ++t) threads.emplace_back(work, t);
+        for (auto& t : threads) t.join();
+        for (int i = 0; i < nItems; ++i) ASSERT_EQ(claimed[i].load(), 1) << "item " << i << " of " << nItems << ", round " << round;
+    }
+}
+
 TEST(AffinityScheduler, ConcurrentThreadsGetEveryItemOnceAndAFastOneTakesOverASlowOnesItems)
 {
     constexpr int nItems = 2000;
     AffinityScheduler s;
+    int stolen = 0;
     for (int round = 0; round < 20; ++round) {
         s.reset(nItems, 2);
         std::vector<std::atomic<int>> claimed(nItems);
@@ -58,8 +84,10 @@ TEST(AffinityScheduler, ConcurrentThreadsGetEveryItemOnceAndAFastOneTakesOverASl
         work(0);
         slow.join();
         for (int i = 0; i < nItems; ++i) ASSERT_EQ(claimed[i].load(), 1) << "item " << i << ", round " << round;
-        // The slow thread needs at least 50 us an item: in the time the fast one takes for all
-        // of its half and more, it manages few of its own.
-        EXPECT_GT(byFast.load(), nItems / 2) << "round " << round;
+        // The slow thread needs at least 50 us an item: in the time the fast one takes for its
+        // half, it manages few of its own, and the fast one takes over the rest.
+        stolen += byFast.load() > nItems / 2;
     }
+    // (Counted over the rounds, not asserted for each: a busy machine may hold the fast one back.)
+    EXPECT_GE(stolen, 10) << "the fast thread took over the slow one's items in only " << stolen << " of 20 rounds";
 }
