@@ -7,18 +7,8 @@
 #include "groundMotion/Integration.hpp"
 #include "groundMotion/TimeSeriesOperations.hpp"
 
-#include <sstream>
 
 namespace periSlide {
-
-namespace {
-std::string num(double x)
-{
-    std::ostringstream os;
-    os << x;
-    return os.str();
-}
-} // namespace
 
 ProcessingSettings ProcessingSettings::read(const Dictionary& d, const std::function<double(const std::string&)>& fromControlDict)
 {
@@ -62,7 +52,7 @@ ProcessingSettings ProcessingSettings::read(const Dictionary& d, const std::func
                 if (fs.type == "bandPass") {
                     corner("highCorner", fs.highCorner, fs.highCornerWhere);
                     if (!(fs.lowCorner < fs.highCorner))
-                        throw InputError(fs.highCornerWhere, "filter highCorner must be above lowCorner (" + num(fs.lowCorner) + " Hz)");
+                        throw InputError(fs.highCornerWhere, "filter highCorner must be above lowCorner (" + formatNumber(fs.lowCorner) + " Hz)");
                 }
             }
             s.filter = fs;
@@ -92,12 +82,12 @@ Accelerogram processGroundMotion(Accelerogram a, const ProcessingSettings& s, st
         const double t0 = husidTime(a, 0.05) - s.trimMargin;
         const double t1 = husidTime(a, s.trim == "D5-95" ? 0.95 : 0.75) + s.trimMargin;
         a = trimToWindow(a, std::max(0.0, t0), t1);
-        note("trimmed to " + s.trim + " window [" + num(std::max(0.0, t0)) + ", " + num(t1) + "] s (margin " +
-             num(s.trimMargin) + " s), time shifted to start at 0");
+        note("trimmed to " + s.trim + " window [" + formatNumber(std::max(0.0, t0)) + ", " + formatNumber(t1) + "] s (margin " +
+             formatNumber(s.trimMargin) + " s), time shifted to start at 0");
     }
     if (s.taper > 0) {
         applyCosineTaper(a.values, s.taper);
-        note("cosine taper " + num(s.taper) + " at each end");
+        note("cosine taper " + formatNumber(s.taper) + " at each end");
     }
     const std::string baselineName =
         toString(s.baseline) + (s.baseline == BaselineMethod::polynomial ? " (order " + std::to_string(s.baselineOrder) + ")" : "");
@@ -119,24 +109,24 @@ Accelerogram processGroundMotion(Accelerogram a, const ProcessingSettings& s, st
         std::string lowered;
         if (type != T::highPass && lowPassCorner >= nyquist) {
             lowered = " (" + (lowPassWhere.file.empty() ? std::string() : lowPassWhere.str() + ": ") + "low-pass corner " +
-                      num(lowPassCorner) + " Hz at or above the Nyquist frequency " + num(nyquist) + " Hz of dt " + num(a.dt) +
-                      " s: lowered to " + num(0.8 * nyquist) + " Hz)";
+                      formatNumber(lowPassCorner) + " Hz at or above the Nyquist frequency " + formatNumber(nyquist) + " Hz of dt " + formatNumber(a.dt) +
+                      " s: lowered to " + formatNumber(0.8 * nyquist) + " Hz)";
             lowPassCorner = 0.8 * nyquist;
         }
         if (type != T::lowPass && f.lowCorner >= (type == T::bandPass ? lowPassCorner : nyquist))
-            throw InputError(f.lowCornerWhere, "filter lowCorner " + num(f.lowCorner) + " Hz must lie below " +
-                                                   (type == T::bandPass ? "the high corner " + num(lowPassCorner)
-                                                                        : "the Nyquist frequency " + num(nyquist)) +
-                                                   " Hz (record dt " + num(a.dt) + " s)");
+            throw InputError(f.lowCornerWhere, "filter lowCorner " + formatNumber(f.lowCorner) + " Hz must lie below " +
+                                                   (type == T::bandPass ? "the high corner " + formatNumber(lowPassCorner)
+                                                                        : "the Nyquist frequency " + formatNumber(nyquist)) +
+                                                   " Hz (record dt " + formatNumber(a.dt) + " s)");
         ButterworthFilter(type, a.dt, f.order, f.lowCorner, f.highCorner).apply(a.values);
         note("zero-phase Butterworth " + f.type + " order " + std::to_string(f.order) + ", corners " +
-             (type == T::bandPass ? num(f.lowCorner) + "-" + num(f.highCorner) : num(f.lowCorner)) + " Hz" + lowered);
+             (type == T::bandPass ? formatNumber(f.lowCorner) + "-" + formatNumber(f.highCorner) : formatNumber(f.lowCorner)) + " Hz" + lowered);
         changedAfterBaseline = true;
     }
     if (s.deltaT > 0 && std::abs(s.deltaT - a.dt) > 1e-12 * a.dt) {
         const double old = a.dt;
         a = resample(a, s.deltaT);
-        note("resampled from dt " + num(old) + " s to " + num(s.deltaT) + " s" +
+        note("resampled from dt " + formatNumber(old) + " s to " + formatNumber(s.deltaT) + " s" +
              (s.deltaT > old ? " (anti-alias low-pass first)" : " (linear interpolation)"));
         changedAfterBaseline = true;
     }
@@ -150,18 +140,18 @@ Accelerogram processGroundMotion(Accelerogram a, const ProcessingSettings& s, st
         const double pga = peakAbsolute(a.values);
         if (!(pga > 0)) throw Error("cannot scale to a target PGA: the motion is zero");
         scale(a, s.targetPGA * standardGravity / pga);
-        note("scaled by " + num(s.targetPGA * standardGravity / pga) + " to PGA " + num(s.targetPGA) + " g");
+        note("scaled by " + formatNumber(s.targetPGA * standardGravity / pga) + " to PGA " + formatNumber(s.targetPGA) + " g");
     } else if (s.scaleTo == "PGV") {
         const double pgv = peakAbsolute(integrateTrapezoidal(a.values, a.dt));
         if (!(pgv > 0)) throw Error("cannot scale to a target PGV: the motion's velocity is zero");
         scale(a, s.targetPGV / pgv);
-        note("scaled by " + num(s.targetPGV / pgv) + " to PGV " + num(s.targetPGV) + " m/s");
+        note("scaled by " + formatNumber(s.targetPGV / pgv) + " to PGV " + formatNumber(s.targetPGV) + " m/s");
     }
     if (endOfShaking) *endOfShaking = a.duration();
     if (padded) {
         const double end = a.duration();
         padWithZeros(a, s.endTime);
-        note("padded with zeros from " + num(end) + " s to " + num(a.duration()) + " s");
+        note("padded with zeros from " + formatNumber(end) + " s to " + formatNumber(a.duration()) + " s");
     }
     return a;
 }

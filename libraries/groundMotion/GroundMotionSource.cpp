@@ -9,7 +9,6 @@
 #include <functional>
 #include <random>
 #include <cctype>
-#include <sstream>
 
 namespace periSlide {
 
@@ -31,12 +30,6 @@ std::uint64_t stableHash(const std::string& s)
     return h;
 }
 
-std::string num(double x)
-{
-    std::ostringstream os;
-    os << x;
-    return os.str();
-}
 } // namespace
 
 namespace {
@@ -101,7 +94,7 @@ LoadedMotion loadRecordMotion(const Dictionary& d, const std::filesystem::path& 
     m.name = file.stem().string();
     m.description = "record " + file.filename().string() + " (" + m.record.format +
                     (m.record.label().empty() ? "" : ": " + m.record.label()) + "; " + toString(m.record.quantity) +
-                    " in " + m.record.units + ", NPTS " + std::to_string(m.record.values.size()) + ", DT " + num(m.record.dt) + " s)";
+                    " in " + m.record.units + ", NPTS " + std::to_string(m.record.values.size()) + ", DT " + formatNumber(m.record.dt) + " s)";
     return m;
 }
 
@@ -121,7 +114,7 @@ LoadedMotion loadSyntheticMotion(const Dictionary& d, std::optional<std::uint64_
         d.markUsed(key);
         if (!e) return fallback;
         auto check = [&](double x) {
-            if (!valid(x)) throw InputError(e->where, key + " must be " + expected + ", got " + num(x));
+            if (!valid(x)) throw InputError(e->where, key + " must be " + expected + ", got " + formatNumber(x));
             return x;
         };
         if (e->values.size() == 1 && e->values[0].isList()) {
@@ -141,7 +134,7 @@ LoadedMotion loadSyntheticMotion(const Dictionary& d, std::optional<std::uint64_
     const auto fraction = [](double x) { return x > 0 && x < 1; };
     const auto belowNyquist = [&](double x) { return x > 0 && x < nyquist; };
     const auto zeroOrBelowNyquist = [&](double x) { return x >= 0 && x < nyquist; };
-    const std::string nyq = num(nyquist) + " Hz (the Nyquist frequency of deltaT)";
+    const std::string nyq = formatNumber(nyquist) + " Hz (the Nyquist frequency of deltaT)";
     StochasticParameters s;
     s.seed = seed;
     s.duration = param("duration", 20.0, positive, "positive (s)");
@@ -161,11 +154,11 @@ LoadedMotion loadSyntheticMotion(const Dictionary& d, std::optional<std::uint64_
         s.targetPGA = param("PGA", 0.3, positive, "positive (g)") * standardGravity;
         m.acceleration = generateStochasticMotion(s, dt);
         m.name = "stochastic-seed" + std::to_string(seed);
-        m.description = "synthetic non-pulse motion: Kanai-Tajimi filtered white noise (fg " + num(s.dominantFrequency) +
-                        " Hz, zeta_g " + num(s.groundDamping) + "), Clough-Penzien filter (" + num(s.filterFrequency) +
-                        " Hz, " + num(s.filterDamping) + "), Saragoni-Hart envelope (eps " + num(s.envelopePeakFraction) +
-                        ", eta " + num(s.envelopeEndAmplitude) + ", " + num(s.duration) + " s), high-pass " +
-                        num(s.highPassFrequency) + " Hz, seed " + std::to_string(seed) + ", dt " + num(dt) + " s";
+        m.description = "synthetic non-pulse motion: Kanai-Tajimi filtered white noise (fg " + formatNumber(s.dominantFrequency) +
+                        " Hz, zeta_g " + formatNumber(s.groundDamping) + "), Clough-Penzien filter (" + formatNumber(s.filterFrequency) +
+                        " Hz, " + formatNumber(s.filterDamping) + "), Saragoni-Hart envelope (eps " + formatNumber(s.envelopePeakFraction) +
+                        ", eta " + formatNumber(s.envelopeEndAmplitude) + ", " + formatNumber(s.duration) + " s), high-pass " +
+                        formatNumber(s.highPassFrequency) + " Hz, seed " + std::to_string(seed) + ", dt " + formatNumber(dt) + " s";
     } else {
         PulseParameters p;
         const auto any = [](double x) { return std::isfinite(x); };
@@ -177,13 +170,13 @@ LoadedMotion loadSyntheticMotion(const Dictionary& d, std::optional<std::uint64_
         const double background = param("background", 0.0, nonNegative, ">= 0 (background PGA / pulse PGA)");
         m.acceleration = generatePulseOnBackground(p, s, background, dt, s.duration);
         m.name = "pulse-seed" + std::to_string(seed);
-        m.description = "synthetic pulse-like motion: Mavroeidis-Papageorgiou pulse (A " + num(p.amplitude) + " m/s, fP " +
-                        num(p.frequency) + " Hz, gamma " + num(p.gamma) + ", nu " + num(p.phaseDeg) + " deg, t0 " +
-                        num(p.peakTime) + " s)" +
-                        (background > 0 ? " on a stochastic background of " + num(background) + " x its PGA (seed " +
+        m.description = "synthetic pulse-like motion: Mavroeidis-Papageorgiou pulse (A " + formatNumber(p.amplitude) + " m/s, fP " +
+                        formatNumber(p.frequency) + " Hz, gamma " + formatNumber(p.gamma) + ", nu " + formatNumber(p.phaseDeg) + " deg, t0 " +
+                        formatNumber(p.peakTime) + " s)" +
+                        (background > 0 ? " on a stochastic background of " + formatNumber(background) + " x its PGA (seed " +
                                               std::to_string(seed) + ")"
                                         : "") +
-                        ", " + num(s.duration) + " s, dt " + num(dt) + " s";
+                        ", " + formatNumber(s.duration) + " s, dt " + formatNumber(dt) + " s";
     }
     m.record.event = m.description;
     return m;

@@ -1,6 +1,7 @@
 #include "groundMotion/RecordReader.hpp"
 
 #include "core/AtomicFile.hpp"
+#include "core/Dictionary.hpp"
 #include "core/Error.hpp"
 
 #include <algorithm>
@@ -8,7 +9,6 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <iomanip>
 #include <regex>
 #include <sstream>
 
@@ -93,12 +93,6 @@ void readValues(const std::filesystem::path& file, const std::vector<std::string
     }
 }
 
-std::string num(double x)
-{
-    std::ostringstream os;
-    os << std::setprecision(10) << x;
-    return os.str();
-}
 
 std::vector<std::string> splitCommas(const std::string& s)
 {
@@ -242,7 +236,7 @@ GroundMotionRecord readTwoColumnRecord(const std::filesystem::path& file, const 
         if (row.size() != 2)
             throw InputError(at(file, i, 1), "expected two columns (time value), found " + std::to_string(row.size()));
         if (!times.empty() && !(row[0] > times.back()))
-            throw InputError(at(file, i, 1), "times must increase: " + num(row[0]) + " s follows " + num(times.back()) +
+            throw InputError(at(file, i, 1), "times must increase: " + formatNumber(row[0]) + " s follows " + formatNumber(times.back()) +
                                                  " s (line " + std::to_string(rowLine.back() + 1) + ")");
         times.push_back(row[0]);
         rec.values.push_back(row[1]);
@@ -258,8 +252,8 @@ GroundMotionRecord readTwoColumnRecord(const std::filesystem::path& file, const 
         const double step = times[i] - times[i - 1];
         if (std::abs(step - first) > 1e-6 * first + 1e-12)
             throw InputError(at(file, rowLine[i], 1), "times must be evenly spaced: the step from the previous row (line " +
-                                                          std::to_string(rowLine[i - 1] + 1) + ") to this one is " + num(step) +
-                                                          " s, the first rows' step is " + num(first) + " s");
+                                                          std::to_string(rowLine[i - 1] + 1) + ") to this one is " + formatNumber(step) +
+                                                          " s, the first rows' step is " + formatNumber(first) + " s");
     }
     rec.dt = (times.back() - times.front()) / static_cast<double>(times.size() - 1);
     return rec;
