@@ -22,10 +22,6 @@
 
 #include <omp.h>
 
-#if defined(__AVX512F__) || defined(__FMA__)
-#include <immintrin.h>
-#endif
-
 #include <chrono>
 #include <ctime>
 #include <iomanip>
@@ -112,34 +108,26 @@ double measurePeakFmaPerSecond()
 {
     constexpr int chains = 16;
     constexpr long iterations = 20'000'000;
+    // The widest vector the build targets, as a GCC vector (the pair products' own kind of code);
+    // acc * a + b is fused into one FMA instruction where the target has them (GCC contracts it;
+    // without, it is a multiply and an add, counted as one).
 #if defined(__AVX512F__)
-    using Vector = __m512d;
     constexpr int width = 8;
-    auto broadcast = [](double v) { return _mm512_set1_pd(v); };
-    auto fma = [](Vector x, Vector y, Vector z) { return _mm512_fmadd_pd(x, y, z); };
-    auto first = [](Vector v) { return _mm512_cvtsd_f64(v); };
-#elif defined(__FMA__)
-    using Vector = __m256d;
+#elif defined(__AVX__)
     constexpr int width = 4;
-    auto broadcast = [](double v) { return _mm256_set1_pd(v); };
-    auto fma = [](Vector x, Vector y, Vector z) { return _mm256_fmadd_pd(x, y, z); };
-    auto first = [](Vector v) { return _mm256_cvtsd_f64(v); };
 #else
-    using Vector = double;
-    constexpr int width = 1;
-    auto broadcast = [](double v) { return v; };
-    auto fma = [](Vector x, Vector y, Vector z) { return x * y + z; };
-    auto first = [](Vector v) { return v; };
+    constexpr int width = 2;
 #endif
+    using Vector = double __attribute__((vector_size(width * sizeof(double))));
     Vector acc[chains];
-    for (int i = 0; i < chains; ++i) acc[i] = broadcast(1e-3 * i);
-    const Vector a = broadcast(0.999999), b = broadcast(1e-7);
+    for (int i = 0; i < chains; ++i) acc[i] = Vector{} + 1e-3 * i;
+    const Vector a = Vector{} + 0.999999, b = Vector{} + 1e-7;
     const auto t0 = std::chrono::steady_clock::now();
     for (long k = 0; k < iterations; ++k)
-        for (int i = 0; i < chains; ++i) acc[i] = fma(acc[i], a, b);
+        for (int i = 0; i < chains; ++i) acc[i] = acc[i] * a + b;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     double sum = 0; // used, so that the loop is not optimised away
-    for (int i = 0; i < chains; ++i) sum += first(acc[i]);
+    for (int i = 0; i < chains; ++i) sum += acc[i][0];
     if (!(sum > 0)) throw Error("pdBenchmark: the FMA peak loop lost its values");
     return static_cast<double>(iterations) * chains * width / seconds;
 }
