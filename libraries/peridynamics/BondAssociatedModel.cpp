@@ -56,7 +56,6 @@ using LaneVector = double __attribute__((vector_size(8 * sizeof(double))));
 // (h < Groups, ij < Components): the product of a block of rows (pair weights, one row per family
 // member, the bonds across) with Components columns. The Groups x Components accumulators are
 // independent chains held in registers (16 in 2D with AVX-512), so that the FMA latency is hidden.
-// Measured on the slope: about half the core's peak FMA rate (pdBenchmark prints both).
 template <int Groups, int Components>
 inline void pairProduct(const double* __restrict rows, int rowStride, const double* __restrict rhs, std::size_t rhsStride,
                         int nRows, double (*out)[Components][8])
@@ -66,6 +65,14 @@ inline void pairProduct(const double* __restrict rows, int rowStride, const doub
         LaneVector weights[Groups];
         for (int h = 0; h < Groups; ++h)
             std::memcpy(&weights[h], rows + static_cast<std::size_t>(r) * rowStride + h * 8, sizeof(LaneVector));
+        // Held in registers: left to itself GCC folds the loads into the FMAs, one load per FMA
+        // (20 loads for 16 FMAs, more than the core's two vector loads a cycle can feed); the empty
+        // asm makes each weight vector a register value, loaded once for its Components FMAs.
+        // Measured: DP 1.59 -> 1.20 ms/step on one thread, 1.07 -> 0.92 on two. (AVX-512 only: a
+        // vector of 8 doubles is one register there; narrower targets keep the compiler's choice.)
+#if defined(__AVX512F__)
+        for (int h = 0; h < Groups; ++h) __asm__("" : "+v"(weights[h]));
+#endif
         for (int ij = 0; ij < Components; ++ij) {
             const double factor = rhs[ij * rhsStride + r];
             for (int h = 0; h < Groups; ++h) acc[h][ij] += factor * weights[h];
