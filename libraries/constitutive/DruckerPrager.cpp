@@ -325,9 +325,16 @@ Lanes absolute(Lanes x) { return (Lanes)((LaneMask)x & 0x7fffffffffffffffLL); } 
 Lanes select(LaneMask m, Lanes a, Lanes b) { return m ? a : b; }
 bool anyLane(LaneMask m)
 {
+#if defined(__AVX512F__)
+    // One test into a mask register (the loop below became a chain of extracts and ORs).
+    __m512i v;
+    std::memcpy(&v, &m, sizeof v);
+    return _mm512_test_epi64_mask(v, v) != 0;
+#else
     long long bits = 0;
     for (int l = 0; l < batchLanes; ++l) bits |= m[l];
     return bits != 0;
+#endif
 }
 /// The correctly rounded square root of every lane (the same as std::sqrt, without its errno).
 Lanes squareRoot(Lanes x)

@@ -572,11 +572,8 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
     // The out-of-plane shears sigma_xz, sigma_yz are zero in plane strain (they start at zero, and
     // with zero xz, yz strain increments and a rotation about z no update makes them anything
     // else): neither read nor written here, which saves a sixth of the state's traffic.
-    for (const int k : inPlaneAndZz) {
-        const double* s = state.stress.data() + k * st + b0;
-#pragma omp simd
-        for (int c = 0; c < stressLanes; ++c) batch.stress[k][c] = s[c];
-    }
+    // (Whole rows copied with memcpy: a loop of 16 here was peeled for alignment into scalar moves.)
+    for (const int k : inPlaneAndZz) std::memcpy(batch.stress[k], state.stress.data() + k * st + b0, sizeof batch.stress[k]);
 #pragma omp simd
     for (int c = 0; c < stressLanes; ++c) batch.stress[2][c] = batch.stress[4][c] = 0.0;
     // F(i, j) at (i * 2 + j) * stride: xx, xy, yx, yy; Fo/Fn use the order xx, yx, xy, yy (the new
@@ -660,16 +657,8 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
         for (int c = 0; c < count; ++c) ap[k * apStride + c] = P[k][c];
     if (allLive) {
         // Every lane stored: vector stores, no per-lane tests.
-        for (int k = 0; k < 4; ++k) {
-            double* f = state.F.data() + fromSoA[k] * st + b0;
-#pragma omp simd
-            for (int c = 0; c < stressLanes; ++c) f[c] = Fn[k][c];
-        }
-        for (const int k : inPlaneAndZz) {
-            double* s = state.stress.data() + k * st + b0;
-#pragma omp simd
-            for (int c = 0; c < stressLanes; ++c) s[c] = batch.stress[k][c];
-        }
+        for (int k = 0; k < 4; ++k) std::memcpy(state.F.data() + fromSoA[k] * st + b0, Fn[k], sizeof Fn[k]);
+        for (const int k : inPlaneAndZz) std::memcpy(state.stress.data() + k * st + b0, batch.stress[k], sizeof batch.stress[k]);
         return bad ? invertedLanes(badLane, count) : 0;
     }
     for (int c = 0; c < count; ++c) {
