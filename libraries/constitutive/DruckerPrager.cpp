@@ -385,50 +385,106 @@ Lanes evolved(Lanes x0, double H, double residual, Lanes epsBar)
     const Lanes bound = select(r < x0, x0, r); // std::max(residual, x0)
     return select(x < bound, x, bound);
 }
+
+// All ConstitutiveModel::lanes (16) lanes of a batch as two vectors of eight, every operation
+// issued for both halves side by side: the halves' dependency chains (the gathers of q, the square
+// root, the divisions of the returns) overlap, where one vector of eight at a time waited on them
+// (about one instruction a cycle). (A GCC vector of sixteen doubles instead was lowered to scalar
+// code in places: 3.2 ms a step instead of 1.8.)
+template <class V> struct Two {
+    V h[2];
+    auto& operator[](int l) { return h[l / batchLanes][l % batchLanes]; }
+    auto operator[](int l) const { return h[l / batchLanes][l % batchLanes]; }
+};
+static_assert(ConstitutiveModel::lanes == 2 * batchLanes);
+template <class T> inline constexpr bool isTwo = false;
+template <class V> inline constexpr bool isTwo<Two<V>> = true;
+template <class X> auto halfOf(const X& x, int i)
+{
+    if constexpr (isTwo<X>) return x.h[i];
+    else return x;
+}
+template <class A, class B, class F> auto byHalves(const A& a, const B& b, F f)
+{
+    using Half = decltype(f(halfOf(a, 0), halfOf(b, 0)));
+    return Two<Half>{{f(halfOf(a, 0), halfOf(b, 0)), f(halfOf(a, 1), halfOf(b, 1))}};
+}
+template <class A, class B> concept EitherTwo = isTwo<A> || isTwo<B>;
+template <class A, class B> requires EitherTwo<A, B> auto operator+(const A& a, const B& b) { return byHalves(a, b, [](auto x, auto y) { return x + y; }); }
+template <class A, class B> requires EitherTwo<A, B> auto operator-(const A& a, const B& b) { return byHalves(a, b, [](auto x, auto y) { return x - y; }); }
+template <class A, class B> requires EitherTwo<A, B> auto operator*(const A& a, const B& b) { return byHalves(a, b, [](auto x, auto y) { return x * y; }); }
+template <class A, class B> requires EitherTwo<A, B> auto operator/(const A& a, const B& b) { return byHalves(a, b, [](auto x, auto y) { return x / y; }); }
+template <class A, class B> requires EitherTwo<A, B> auto operator<(const A& a, const B& b) { return byHalves(a, b, [](auto x, auto y) { return x < y; }); }
+template <class A, class B> requires EitherTwo<A, B> auto operator<=(const A& a, const B& b) { return byHalves(a, b, [](auto x, auto y) { return x <= y; }); }
+template <class A, class B> requires EitherTwo<A, B> auto operator>(const A& a, const B& b) { return byHalves(a, b, [](auto x, auto y) { return x > y; }); }
+template <class A, class B> requires EitherTwo<A, B> auto operator==(const A& a, const B& b) { return byHalves(a, b, [](auto x, auto y) { return x == y; }); }
+template <class A, class B> requires EitherTwo<A, B> auto operator&(const A& a, const B& b) { return byHalves(a, b, [](auto x, auto y) { return x & y; }); }
+template <class A, class B> requires EitherTwo<A, B> auto operator|(const A& a, const B& b) { return byHalves(a, b, [](auto x, auto y) { return x | y; }); }
+template <class V> Two<V> operator~(const Two<V>& a) { return {{~a.h[0], ~a.h[1]}}; }
+template <class V, class B> Two<V>& operator+=(Two<V>& a, const B& b) { return a = a + b; }
+
+using Wide = Two<Lanes>;
+using WideMask = Two<LaneMask>;
+Wide wideOf(double x) { return {{splat(x), splat(x)}}; }
+WideMask allLanes(bool on) { return {{on ? ~LaneMask{} : LaneMask{}, on ? ~LaneMask{} : LaneMask{}}}; }
+Wide loadWide(const double* x) { return {{load(x), load(x + batchLanes)}}; }
+void store(const Wide& v, double* x)
+{
+    store(v.h[0], x);
+    store(v.h[1], x + batchLanes);
+}
+Wide absolute(const Wide& x) { return {{absolute(x.h[0]), absolute(x.h[1])}}; }
+Wide select(const WideMask& m, const Wide& a, const Wide& b) { return {{select(m.h[0], a.h[0], b.h[0]), select(m.h[1], a.h[1], b.h[1])}}; }
+bool anyLane(const WideMask& m) { return anyLane(m.h[0] | m.h[1]); }
+Wide squareRoot(const Wide& x) { return {{squareRoot(x.h[0]), squareRoot(x.h[1])}}; }
+Wide gather(const Two<Addresses>& q, int index) { return {{gather(q.h[0], index), gather(q.h[1], index)}}; }
+Wide evolved(const Wide& x0, double H, double residual, const Wide& epsBar)
+{
+    return {{evolved(x0.h[0], H, residual, epsBar.h[0]), evolved(x0.h[1], H, residual, epsBar.h[1])}};
+}
 } // namespace
 
 void DruckerPrager::integrate(Batch& b) const
 {
-    // In vectors of eight lanes, one after the other (a GCC vector of all sixteen is lowered to
-    // scalar code in places).
-    for (int first = 0; first < b.count; first += batchLanes) integrateEight(b, first);
+    if (b.count > 0) integrateLanes(b);
 }
 
-void DruckerPrager::integrateEight(Batch& b, int first) const
+void DruckerPrager::integrateLanes(Batch& b) const
 {
-    constexpr int L = batchLanes;
-    const int count = std::min(L, b.count - first);
+    constexpr int L = ConstitutiveModel::lanes;
+    const int count = std::min(L, b.count);
     // The q pointers of the lanes; padding lanes (past count) read the dictionary's initial state
     // (paddingState_), so that all lanes compute something finite without reading their own pointers.
-    static_assert(L == 8, "the lane indices below");
-    const LaneMask laneIndex = {0, 1, 2, 3, 4, 5, 6, 7};
-    const LaneMask active = laneIndex < count;
-    Addresses qOf;
-    std::memcpy(&qOf, b.q + first, sizeof qOf);
-    qOf = active ? qOf : Addresses{} + reinterpret_cast<std::uint64_t>(paddingState_.data());
+    static_assert(L == 16, "the lane indices below");
+    const WideMask laneIndex = {{{0, 1, 2, 3, 4, 5, 6, 7}, {8, 9, 10, 11, 12, 13, 14, 15}}};
+    const WideMask active = laneIndex < count;
+    Two<Addresses> qOf;
+    std::memcpy(&qOf, b.q, sizeof qOf);
+    for (int h = 0; h < 2; ++h)
+        qOf.h[h] = active.h[h] ? qOf.h[h] : Addresses{} + reinterpret_cast<std::uint64_t>(paddingState_.data());
     // The solver stores the bonds' internal variables one after the other and calls this for
     // consecutive bonds: fetch the next batch's variables now, so that their cache misses overlap
     // with this batch's work. (A guess about the caller: a prefetch never faults; a wrong one only
     // costs its bandwidth.)
     if (count > 0) {
-        const char* next = reinterpret_cast<const char*>(b.q[first + count - 1] + nVariables);
+        const char* next = reinterpret_cast<const char*>(b.q[count - 1] + nVariables);
         for (int line = 0; line < (L * nVariables * int(sizeof(double)) + 63) / 64 + 1; ++line)
             __builtin_prefetch(next + 64 * line, 1);
     }
-    const Lanes c0 = gather(qOf, initialCohesion), phi0 = gather(qOf, initialFrictionAngle),
+    const Wide c0 = gather(qOf, initialCohesion), phi0 = gather(qOf, initialFrictionAngle),
                 psi0 = gather(qOf, initialDilationAngle), epsBar = gather(qOf, equivalentPlasticStrain);
 
     // strengthAt for every lane (the same expressions as evolve(): a bit-identical strength), and the
     // coefficients A, B of phi where phi is one of the two cached angles (what coefficients() does).
     const double phiDict = par_.frictionAngle, psiDict = par_.dilationAngle;
     const Coefficients atPhi0 = phi0Coefficients_, atPsi0 = psi0Coefficients_;
-    const Lanes cN = evolved(c0, par_.Hc, par_.residualCohesion, epsBar);
-    const Lanes phiN = evolved(phi0, par_.Hphi, par_.residualFrictionAngle, epsBar);
-    const Lanes psiUnclamped = evolved(psi0, par_.Hpsi, par_.residualDilationAngle, epsBar);
-    const Lanes psiN = select(phiN < psiUnclamped, phiN, psiUnclamped); // std::min(psi, phi)
-    const LaneMask isPhi0 = phiN == phiDict, isPsi0 = ~isPhi0 & (phiN == psiDict);
-    Lanes A = select(isPhi0, splat(atPhi0.A), select(isPsi0, splat(atPsi0.A), splat(0.0)));
-    Lanes B = select(isPhi0, splat(atPhi0.B), select(isPsi0, splat(atPsi0.B), splat(0.0)));
+    const Wide cN = evolved(c0, par_.Hc, par_.residualCohesion, epsBar);
+    const Wide phiN = evolved(phi0, par_.Hphi, par_.residualFrictionAngle, epsBar);
+    const Wide psiUnclamped = evolved(psi0, par_.Hpsi, par_.residualDilationAngle, epsBar);
+    const Wide psiN = select(phiN < psiUnclamped, phiN, psiUnclamped); // std::min(psi, phi)
+    const WideMask isPhi0 = phiN == phiDict, isPsi0 = ~isPhi0 & (phiN == psiDict);
+    Wide A = select(isPhi0, wideOf(atPhi0.A), select(isPsi0, wideOf(atPsi0.A), wideOf(0.0)));
+    Wide B = select(isPhi0, wideOf(atPhi0.B), select(isPsi0, wideOf(atPsi0.B), wideOf(0.0)));
     if (anyLane(~(isPhi0 | isPsi0)))
         for (int l = 0; l < count; ++l)
             if (phiN[l] != phiDict && phiN[l] != psiDict) {
@@ -453,61 +509,61 @@ void DruckerPrager::integrateEight(Batch& b, int first) const
     const bool closedFormCone = par_.Hc == 0.0 && par_.Hphi == 0.0 && par_.Hpsi == 0.0;
     constexpr double margin = 1e-12;
     // xx xy xz yy yz zz, as in the Batch.
-    Lanes t[6];
+    Wide t[6];
     {
-        const Lanes exx = load(b.strainIncrement[0] + first), eyy = load(b.strainIncrement[3] + first), ezz = load(b.strainIncrement[5] + first);
-        const Lanes trace = exx + (eyy + ezz);
-        for (int k = 0; k < 6; ++k) t[k] = load(b.stress[k] + first) + twoMu * load(b.strainIncrement[k] + first);
+        const Wide exx = loadWide(b.strainIncrement[0]), eyy = loadWide(b.strainIncrement[3]), ezz = loadWide(b.strainIncrement[5]);
+        const Wide trace = exx + (eyy + ezz);
+        for (int k = 0; k < 6; ++k) t[k] = loadWide(b.stress[k]) + twoMu * loadWide(b.strainIncrement[k]);
         t[0] += lambda * trace;
         t[3] += lambda * trace;
         t[5] += lambda * trace;
     }
-    const Lanes txx = t[0], txy = t[1], txz = t[2], tyy = t[3], tyz = t[4], tzz = t[5];
-    const Lanes pl = (txx + tyy + tzz) / 3.0;
-    const Lanes sxx = txx - pl, syy = tyy - pl, szz = tzz - pl;
-    const Lanes sN = squareRoot(sxx * sxx + syy * syy + szz * szz + 2.0 * (txy * txy + txz * txz + tyz * tyz));
+    const Wide txx = t[0], txy = t[1], txz = t[2], tyy = t[3], tyz = t[4], tzz = t[5];
+    const Wide pl = (txx + tyy + tzz) / 3.0;
+    const Wide sxx = txx - pl, syy = tyy - pl, szz = tzz - pl;
+    const Wide sN = squareRoot(sxx * sxx + syy * syy + szz * szz + 2.0 * (txy * txy + txz * txz + tyz * tyz));
 
-    const Lanes diagonal = absolute(txx) + absolute(tyy) + absolute(tzz);
-    const Lanes Ac = A * cN, Bp = B * pl;
-    const Lanes fTrial = sN - (Ac - Bp);
-    const Lanes scale = sN + absolute(Ac) + absolute(Bp) + diagonal;
-    const LaneMask elasticOk = (fTrial + margin * scale <= 0.0) & (pl + margin * diagonal <= cutoff);
+    const Wide diagonal = absolute(txx) + absolute(tyy) + absolute(tzz);
+    const Wide Ac = A * cN, Bp = B * pl;
+    const Wide fTrial = sN - (Ac - Bp);
+    const Wide scale = sN + absolute(Ac) + absolute(Bp) + diagonal;
+    const WideMask elasticOk = (fTrial + margin * scale <= 0.0) & (pl + margin * diagonal <= cutoff);
 
     // A batch whose live lanes are all elastic ends here (no division of the returns for it):
     // the trial stress is the new stress, the same bits as the selects below give.
-    LaneMask coneOk{}, apexOk{};
-    Lanes dgamma{}, dgammaApex{};
+    WideMask coneOk{}, apexOk{};
+    Wide dgamma{}, dgammaApex{};
     if (!anyLane(~elasticOk & active)) {
-        for (int k = 0; k < 6; ++k) store(t[k], b.stress[k] + first);
+        for (int k = 0; k < 6; ++k) store(t[k], b.stress[k]);
     } else {
         // The closed-form cone return (psi's B from the cached coefficients, as coefficients() gives it).
-        const LaneMask psiIsPhi0 = psiN == phiDict;
-        const LaneMask psiCached = psiIsPhi0 | (psiN == psiDict);
-        const Lanes Bpsi = select(psiIsPhi0, splat(atPhi0.B), splat(atPsi0.B));
+        const WideMask psiIsPhi0 = psiN == phiDict;
+        const WideMask psiCached = psiIsPhi0 | (psiN == psiDict);
+        const Wide Bpsi = select(psiIsPhi0, wideOf(atPhi0.B), wideOf(atPsi0.B));
         dgammaApex = sN / twoMu;
-        const Lanes apexTerm = B * K * Bpsi * dgammaApex;
-        const Lanes rApex = sN - twoMu * dgammaApex - (Ac - B * (pl - K * Bpsi * dgammaApex));
+        const Wide apexTerm = B * K * Bpsi * dgammaApex;
+        const Wide rApex = sN - twoMu * dgammaApex - (Ac - B * (pl - K * Bpsi * dgammaApex));
         dgamma = fTrial / (twoMu + B * K * Bpsi);
-        const Lanes pReturned = pl - dgamma * K * Bpsi;
-        const LaneMask plastic = (closedFormCone ? ~LaneMask{} : LaneMask{}) & psiCached & (fTrial - margin * scale > 0.0);
-        const Lanes apexMargin = margin * (scale + absolute(apexTerm));
+        const Wide pReturned = pl - dgamma * K * Bpsi;
+        const WideMask plastic = allLanes(closedFormCone) & psiCached & (fTrial - margin * scale > 0.0);
+        const Wide apexMargin = margin * (scale + absolute(apexTerm));
         coneOk = plastic & (sN > 0.0) & (rApex + apexMargin < 0.0) &
                  (pReturned + margin * (diagonal + absolute(pReturned)) <= cutoff);
         // Beyond the apex (the scalar code's test r(dgamma_apex) > 0; B > 0 there): p = A c / B, s = 0.
-        const Lanes pApex = Ac / select(B > 0.0, B, splat(1.0));
+        const Wide pApex = Ac / select(B > 0.0, B, wideOf(1.0));
         apexOk = plastic & (B > 0.0) & (rApex - apexMargin > 0.0) & (pApex + margin * absolute(pApex) <= cutoff);
-        const Lanes factor = 1.0 - dgamma * twoMu / select(sN > 0.0, sN, splat(1.0)); // eq. 35
+        const Wide factor = 1.0 - dgamma * twoMu / select(sN > 0.0, sN, wideOf(1.0)); // eq. 35
         // (The three are exclusive: f > 0 or not, beyond the apex or not.)
-        const Lanes zero = splat(0.0);
-        store(select(coneOk, factor * sxx + pReturned, select(apexOk, pApex, txx)), b.stress[0] + first);
-        store(select(coneOk, factor * syy + pReturned, select(apexOk, pApex, tyy)), b.stress[3] + first);
-        store(select(coneOk, factor * szz + pReturned, select(apexOk, pApex, tzz)), b.stress[5] + first);
-        store(select(coneOk, factor * txy, select(apexOk, zero, txy)), b.stress[1] + first);
-        store(select(coneOk, factor * txz, select(apexOk, zero, txz)), b.stress[2] + first);
-        store(select(coneOk, factor * tyz, select(apexOk, zero, tyz)), b.stress[4] + first);
+        const Wide zero = wideOf(0.0);
+        store(select(coneOk, factor * sxx + pReturned, select(apexOk, pApex, txx)), b.stress[0]);
+        store(select(coneOk, factor * syy + pReturned, select(apexOk, pApex, tyy)), b.stress[3]);
+        store(select(coneOk, factor * szz + pReturned, select(apexOk, pApex, tzz)), b.stress[5]);
+        store(select(coneOk, factor * txy, select(apexOk, zero, txy)), b.stress[1]);
+        store(select(coneOk, factor * txz, select(apexOk, zero, txz)), b.stress[2]);
+        store(select(coneOk, factor * tyz, select(apexOk, zero, tyz)), b.stress[4]);
     }
-    const LaneMask returned = coneOk | apexOk;
-    const LaneMask scalarLane = ~(elasticOk | returned) & active; // (padding lanes: never)
+    const WideMask returned = coneOk | apexOk;
+    const WideMask scalarLane = ~(elasticOk | returned) & active; // (padding lanes: never)
 
     // The strength the scalar code stores (without hardening a return leaves it unchanged), for all
     // lanes: the lanes left to the scalar code keep their epsBar here (correct() below reads it) and
@@ -519,7 +575,7 @@ void DruckerPrager::integrateEight(Batch& b, int first) const
         store(phiN, phi);
         store(psiN, psi);
         for (int l = 0; l < count; ++l) {
-            double* q = b.q[first + l];
+            double* q = b.q[l];
             q[equivalentPlasticStrain] = eps[l];
             q[cohesion] = c[l];
             q[frictionAngle] = phi[l];
@@ -536,8 +592,8 @@ void DruckerPrager::integrateEight(Batch& b, int first) const
             // t holds this lane's trial stress, bit-identical to the scalar integrate()'s.
             Eigen::Matrix3d trial, sigma;
             for (int k = 0; k < 6; ++k) trial(row[k], col[k]) = trial(col[k], row[k]) = t[k][l];
-            correct(trial, cN[l], phiN[l], psiN[l], Coefficients{A[l], B[l]}, sigma, b.q[first + l]);
-            for (int k = 0; k < 6; ++k) b.stress[k][first + l] = sigma(row[k], col[k]); // symmetric: the scalar return keeps it so
+            correct(trial, cN[l], phiN[l], psiN[l], Coefficients{A[l], B[l]}, sigma, b.q[l]);
+            for (int k = 0; k < 6; ++k) b.stress[k][l] = sigma(row[k], col[k]); // symmetric: the scalar return keeps it so
         }
     }
 }

@@ -202,8 +202,8 @@ public:
     std::string describe() const override;
 
 private:
-    /// integrate(Batch&) for its lanes first .. first + 7 (one vector of eight).
-    void integrateEight(Batch& batch, int first) const;
+    /// integrate(Batch&) for a batch of at least one lane.
+    void integrateLanes(Batch& batch) const;
     /// The return from the trial state (deviator sTrial of norm sNorm, mean stress pTrial) to the cone,
     /// to its apex, or (onCutoff) to the cone at p = tensionCutoff; returns the new epsBar.
     double plasticReturn(const Eigen::Matrix3d& sTrial, double sNorm, double pTrial, const double* q, bool onCutoff,
