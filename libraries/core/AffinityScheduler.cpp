@@ -17,15 +17,30 @@ void AffinityScheduler::reset(std::int64_t nItems, int nThreads)
 {
     if (nThreads < 1 || nItems < 0 || nItems > std::numeric_limits<std::uint32_t>::max())
         throw Error("AffinityScheduler: " + std::to_string(nItems) + " items for " + std::to_string(nThreads) + " threads");
+    // The same loop again (same items and threads) after a complete round: each thread starts with
+    // as many items as it processed in that round, so that a steady difference in speed between the
+    // cores moves the split instead of being stolen anew every round; a stolen item's data then
+    // went to the thief's core and back every step (measured on the 2-core VM when its cores were
+    // far apart: 4 % a step).
+    bool reuse = false;
     if (nThreads != nThreads_) {
         ranges_ = std::make_unique<Range[]>(nThreads);
+        taken_ = std::make_unique<Taken[]>(nThreads);
         nThreads_ = nThreads;
+    } else if (nItems == nItems_) {
+        std::int64_t sum = 0;
+        for (int t = 0; t < nThreads; ++t) sum += taken_[t].n;
+        reuse = sum == nItems;
     }
+    const auto n = static_cast<std::uint64_t>(nItems);
+    std::uint64_t end = 0;
     for (int t = 0; t < nThreads; ++t) {
-        const std::uint64_t begin = static_cast<std::uint64_t>(nItems) * t / nThreads;
-        const std::uint64_t end = static_cast<std::uint64_t>(nItems) * (t + 1) / nThreads;
+        const std::uint64_t begin = reuse ? end : n * t / nThreads;
+        end = reuse ? begin + static_cast<std::uint64_t>(taken_[t].n) : n * (t + 1) / nThreads;
         ranges_[t].bounds.store(pack(begin, end), std::memory_order_relaxed);
     }
+    for (int t = 0; t < nThreads; ++t) taken_[t].n = 0;
+    nItems_ = nItems;
 }
 
 bool AffinityScheduler::next(int thread, std::int64_t& item)
@@ -36,6 +51,7 @@ bool AffinityScheduler::next(int thread, std::int64_t& item)
     while (beginOf(bounds) < endOf(bounds)) {
         if (own.compare_exchange_weak(bounds, pack(beginOf(bounds) + 1, endOf(bounds)), std::memory_order_relaxed)) {
             item = static_cast<std::int64_t>(beginOf(bounds));
+            ++taken_[thread].n;
             return true;
         }
     }
@@ -54,6 +70,7 @@ bool AffinityScheduler::next(int thread, std::int64_t& item)
         if (ranges_[victim].bounds.compare_exchange_weak(victimBounds, pack(beginOf(victimBounds), endOf(victimBounds) - 1),
                                                          std::memory_order_relaxed)) {
             item = static_cast<std::int64_t>(endOf(victimBounds) - 1);
+            ++taken_[thread].n;
             return true;
         }
     }

@@ -1,11 +1,14 @@
 #pragma once
 // Work sharing with affinity, for a loop that runs again and again over the same items (every time
-// step). The items 0..n-1 are split into one contiguous range per thread (sizes within one of each
-// other, n t / T to n (t + 1) / T), so that each thread works on the same items (and their data stays in its core's
-// caches) from one step to the next; a thread that has finished its range takes items from the
-// back of the range with the most left (work stealing), so that a slower or busier core does not
-// hold the others up, as it does with a static schedule. A dynamic schedule balances too, but hands
-// the items to the threads in a new order every step: on the 2-core VM of the benchmarks the
+// step). The items 0..n-1 are split into one contiguous range per thread, so that each thread works
+// on the same items (and their data stays in its core's caches) from one step to the next; a
+// thread that has finished its range takes items from the back of the range with the most left
+// (work stealing), so that a slower or busier core does not hold the others up, as it does with a
+// static schedule. The first split gives every thread the same number of items (within one:
+// n t / T to n (t + 1) / T); when the same loop runs again, each thread's range is as long as the
+// number of items it processed the last time (as TBB's affinity_partitioner replays its last
+// assignment), so that a steady imbalance moves the split. A dynamic schedule balances too, but
+// hands the items to the threads in a new order every step: on the 2-core VM of the benchmarks the
 // solver's step was 13 % slower with it than with a static schedule (both cores equally fast).
 //
 // Which thread processes an item changes nothing in the results as long as items write disjoint
@@ -19,7 +22,9 @@ namespace periSlide {
 
 class AffinityScheduler {
 public:
-    /// Before each loop, by one thread, with the number of threads that will call next().
+    /// Before each loop, by one thread, with the number of threads that will call next(). After a
+    /// round with the same nItems and nThreads in which every item was handed out, the ranges are
+    /// the last round's takings in thread order; otherwise the equal split.
     void reset(std::int64_t nItems, int nThreads);
     /// The next item for thread `thread` (0 <= thread < nThreads): the next of its own range, else
     /// the last of the range with the most left; false when no item is left.
@@ -31,6 +36,11 @@ private:
         std::atomic<std::uint64_t> bounds; // begin in the high 32 bits, end in the low 32 bits
     };
     std::unique_ptr<Range[]> ranges_;
+    struct alignas(64) Taken {
+        std::int64_t n = 0; // items handed to the thread since the last reset (only it writes this)
+    };
+    std::unique_ptr<Taken[]> taken_;
+    std::int64_t nItems_ = -1;
     int nThreads_ = 0;
 };
 

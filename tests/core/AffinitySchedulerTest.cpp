@@ -1,5 +1,6 @@
 // AffinityScheduler: every item handed out exactly once, each thread first through its own
-// contiguous range (the static split), then stealing from the back of the fullest range.
+// contiguous range (the equal split, then the last round's takings), then stealing from the back of
+// the fullest range.
 
 #include "core/AffinityScheduler.hpp"
 #include "core/Error.hpp"
@@ -36,6 +37,44 @@ TEST(AffinityScheduler, OwnRangeFirstThenTheBackOfTheFullest)
     s.reset(0, 2);
     EXPECT_FALSE(s.next(0, item));
     EXPECT_THROW(s.reset(4, 0), Error);
+}
+
+TEST(AffinityScheduler, TheSameLoopAgainStartsFromTheLastRoundsTakings)
+{
+    AffinityScheduler s;
+    std::int64_t item = -1;
+    auto takeAll = [&](int thread) {
+        std::vector<std::int64_t> got;
+        while (s.next(thread, item)) got.push_back(item);
+        return got;
+    };
+    s.reset(10, 2); // [0, 5), [5, 10)
+    ASSERT_TRUE(s.next(1, item));
+    EXPECT_EQ(item, 5);
+    ASSERT_TRUE(s.next(1, item));
+    EXPECT_EQ(item, 6);
+    // Thread 0 its own five, then from the back of thread 1's [7, 10): 9, 8, 7. It took 8 items.
+    EXPECT_EQ(takeAll(0), (std::vector<std::int64_t>{0, 1, 2, 3, 4, 9, 8, 7}));
+    s.reset(10, 2); // thread 0 took 8, thread 1 took 2: [0, 8), [8, 10)
+    ASSERT_TRUE(s.next(1, item));
+    EXPECT_EQ(item, 8);
+    EXPECT_EQ(takeAll(1), (std::vector<std::int64_t>{9, 7, 6, 5, 4, 3, 2, 1, 0}));
+    EXPECT_TRUE(takeAll(0).empty());
+    s.reset(10, 2); // thread 0 took none: [0, 0), [0, 10); it steals from the back at once
+    EXPECT_EQ(takeAll(0), (std::vector<std::int64_t>{9, 8, 7, 6, 5, 4, 3, 2, 1, 0}));
+    s.reset(10, 2); // thread 0 took all ten: [0, 10), [10, 10)
+    ASSERT_TRUE(s.next(1, item));
+    EXPECT_EQ(item, 9);
+    // A round left unfinished (items not handed out), another item count or thread count: the
+    // equal split again.
+    s.reset(10, 2);
+    ASSERT_TRUE(s.next(1, item));
+    EXPECT_EQ(item, 5);
+    s.reset(12, 2);
+    EXPECT_EQ(takeAll(0), (std::vector<std::int64_t>{0, 1, 2, 3, 4, 5, 11, 10, 9, 8, 7, 6}));
+    s.reset(12, 3);
+    ASSERT_TRUE(s.next(2, item));
+    EXPECT_EQ(item, 8);
 }
 
 TEST(AffinityScheduler, ManyThreadsRacingForFewItemsGetEachOnce)
