@@ -18,11 +18,15 @@
 #include "constitutive/LinearElastic.hpp"
 #include "core/Application.hpp"
 #include "core/ArgumentParser.hpp"
+#include "core/Dictionary.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
 
 #include <omp.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <iomanip>
 #include <iostream>
@@ -139,6 +143,39 @@ double peakFmaPerSecond()
     return peak;
 }
 
+/// The time for one cache line to go from one thread's core to the other's and back (two threads
+/// pass a counter to each other), in ns; 0 if the two threads did not run at the same time. On a
+/// VM the two-thread figures depend on it: its virtual cores may sit on cores that share a cache or
+/// on cores far apart, and the hypervisor moves them.
+double coreToCoreRoundTripNs()
+{
+    constexpr long roundTrips = 100'000;
+    struct alignas(64) Line {
+        std::atomic<long> value{0};
+    } line;
+    std::atomic<bool> gaveUp{false};
+    double seconds = 0;
+    omp_set_num_threads(2);
+#pragma omp parallel
+    {
+        const int me = omp_get_thread_num();
+        if (me < 2 && omp_get_num_threads() == 2) {
+            const auto t0 = std::chrono::steady_clock::now();
+            // Thread 0 writes the odd values, thread 1 the even ones, each after seeing the other's.
+            for (long v = me; v < 2 * roundTrips && !gaveUp.load(std::memory_order_relaxed); v += 2) {
+                for (long spins = 0; line.value.load(std::memory_order_acquire) != v; ++spins)
+                    if ((spins & 0xfff) == 0 && std::chrono::steady_clock::now() - t0 > std::chrono::seconds(2)) {
+                        gaveUp = true; // the other thread is not running (an oversubscribed core)
+                        break;
+                    }
+                line.value.store(v + 1, std::memory_order_release);
+            }
+            if (me == 0) seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
+    }
+    return gaveUp || seconds == 0 ? 0.0 : seconds / roundTrips * 1e9;
+}
+
 template <int Dim> void measure(const std::string& name, const ParticleCloud& cloud, int steps, double paperSteps)
 {
     using Vec = Eigen::Matrix<double, Dim, 1>;
@@ -226,6 +263,12 @@ int main(int argc, char** argv)
                         materialName + "'");
         if (args.found("threads")) threadCounts = {static_cast<int>(args.optionInteger("threads"))};
         const int steps = args.found("steps") ? static_cast<int>(args.optionInteger("steps")) : 2000;
+        if (std::find_if(threadCounts.begin(), threadCounts.end(), [](int t) { return t > 1; }) != threadCounts.end()) {
+            const double ns = coreToCoreRoundTripNs();
+            std::cout << "core to core : " << (ns > 0 ? formatNumber(std::round(ns)) + " ns a round trip of one cache line between threads 0 and 1"
+                                                      : std::string("not measured (the two threads did not run at the same time)"))
+                      << "\n\n";
+        }
         measure<2>("slope (2D plane strain, delta = 3 dx)", slopeCloud(), steps, 31700);
         if (!args.found("noBlock")) {
             const int n = args.found("blockSize") ? static_cast<int>(args.optionInteger("blockSize")) : 46;
