@@ -68,8 +68,10 @@ public:
     /// Up to `lanes` bonds at once, in structure-of-arrays form (component-major: xx xy xz yy yz zz
     /// for both the strain increment and the stress), for the vectorised 2D kernel. The default
     /// calls integrate() bond by bond; a model may override it with a loop the compiler vectorises.
+    /// The caller fills all `lanes` entries of q (lanes past `count` with any valid pointer or none:
+    /// a model must not dereference them) and may find the stress of lanes past `count` overwritten.
     /// (16: the plane-strain kernel's stress update then works on two AVX-512 registers per value,
-    /// two independent chains; DruckerPrager takes its batch as two vectors of 8, one after the other.)
+    /// two independent chains; DruckerPrager takes its batch as two vectors of 8 side by side.)
     static constexpr int lanes = 16;
     struct Batch {
         int count = 0;

@@ -300,15 +300,14 @@ void DruckerPrager::correct(const Eigen::Matrix3d& trial, double cN, double phiN
 }
 
 namespace {
-// The batched update works on eight lanes at a time as one value: GCC/Clang vector extensions, so
-// that each operation below is one SIMD instruction (one AVX-512 register, or pieces of narrower
+// The batched update works on eight lanes as one value (and on a batch's 16 as two of them, Two
+// below): GCC vector extensions, so that each operation below is one SIMD instruction (one AVX-512 register, or pieces of narrower
 // registers on other targets) whatever the auto-vectoriser decides. (Written as loops over lanes,
 // GCC 12 vectorised the arithmetic but left the loads of q through the lanes' pointers and the
 // square roots (std::sqrt's errno) scalar, and passed the lanes between scalar and vector loops
 // through memory, where every vector load of eight scalar stores waits for them to retire; with the
 // cache misses on q that was about 20 ns a bond on the slope benchmark.)
-constexpr int batchLanes = 8; // one AVX-512 register (ConstitutiveModel::lanes is a multiple of it)
-static_assert(ConstitutiveModel::lanes % batchLanes == 0);
+constexpr int batchLanes = 8; // one AVX-512 register (ConstitutiveModel::lanes is two of them)
 using Lanes = double __attribute__((vector_size(batchLanes * sizeof(double))));
 using LaneMask = decltype(Lanes{} < Lanes{}); // 64-bit integer lanes, all bits set: true
 
@@ -393,6 +392,7 @@ Lanes evolved(Lanes x0, double H, double residual, Lanes epsBar)
 // code in places: 3.2 ms a step instead of 1.8.)
 template <class V> struct Two {
     V h[2];
+    // (A reference to a vector element: GCC takes it, Clang does not; the project builds with GCC.)
     auto& operator[](int l) { return h[l / batchLanes][l % batchLanes]; }
     auto operator[](int l) const { return h[l / batchLanes][l % batchLanes]; }
 };

@@ -6,8 +6,8 @@
 // (work stealing), so that a slower or busier core does not hold the others up, as it does with a
 // static schedule. The first split gives every thread the same number of items (within one:
 // n t / T to n (t + 1) / T); when the same loop runs again, each thread's range is as long as the
-// number of items it processed the last time (as TBB's affinity_partitioner replays its last
-// assignment), so that a steady imbalance moves the split. A dynamic schedule balances too, but
+// number of items it processed the last time (the counts, in thread order, not the items a thief
+// took), so that a steady imbalance moves the split instead of being stolen anew every round. A dynamic schedule balances too, but
 // hands the items to the threads in a new order every step: on the 2-core VM of the benchmarks the
 // solver's step was 13 % slower with it than with a static schedule (both cores equally fast).
 //
@@ -22,9 +22,11 @@ namespace periSlide {
 
 class AffinityScheduler {
 public:
-    /// Before each loop, by one thread, with the number of threads that will call next(). After a
-    /// round with the same nItems and nThreads in which every item was handed out, the ranges are
-    /// the last round's takings in thread order; otherwise the equal split.
+    /// Before each loop, by one thread, with the number of threads that will call next(), ordered
+    /// after the previous loop's next() calls and before this loop's (a barrier on each side, as
+    /// `omp single` inside the parallel region gives). After a round with the same nItems and
+    /// nThreads in which every item was handed out, the ranges are the last round's takings in
+    /// thread order; otherwise the equal split.
     void reset(std::int64_t nItems, int nThreads);
     /// The next item for thread `thread` (0 <= thread < nThreads): the next of its own range, else
     /// the last of the range with the most left; false when no item is left.
@@ -37,7 +39,7 @@ private:
     };
     std::unique_ptr<Range[]> ranges_;
     struct alignas(64) Taken {
-        std::int64_t n = 0; // items handed to the thread since the last reset (only it writes this)
+        std::int64_t n = 0; // items handed to the thread since the last reset (by next(): only that thread)
     };
     std::unique_ptr<Taken[]> taken_;
     std::int64_t nItems_ = -1;

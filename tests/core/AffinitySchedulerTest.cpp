@@ -84,7 +84,7 @@ TEST(AffinityScheduler, ManyThreadsRacingForFewItemsGetEachOnce)
     constexpr int nThreads = 6;
     AffinityScheduler s;
     for (int round = 0; round < 500; ++round) {
-        const int nItems = 1 + round % 37;
+        const int nItems = 1 + round / 4 % 37; // four rounds each: the later ones split by the takings
         s.reset(nItems, nThreads);
         std::vector<std::atomic<int>> claimed(nItems);
         std::atomic<int> ready{0};
@@ -105,9 +105,9 @@ TEST(AffinityScheduler, ManyThreadsRacingForFewItemsGetEachOnce)
 TEST(AffinityScheduler, ConcurrentThreadsGetEveryItemOnceAndAFastOneTakesOverASlowOnesItems)
 {
     constexpr int nItems = 2000;
-    AffinityScheduler s;
     int stolen = 0;
     for (int round = 0; round < 20; ++round) {
+        AffinityScheduler s; // a fresh one: the equal split (a reused one would start from the takings)
         s.reset(nItems, 2);
         std::vector<std::atomic<int>> claimed(nItems);
         std::atomic<int> byFast{0};

@@ -1,6 +1,6 @@
 // The batched update DruckerPrager::integrate(Batch&) (the vectorised plane-strain kernel's call)
 // against the scalar integrate() bond by bond, the independent reference here: random batches of
-// 1..8 lanes mixing elastic steps, returns to the cone, to the apex and to the tension cut-off,
+// 1..16 lanes mixing elastic steps, returns to the cone, to the apex and to the tension cut-off,
 // states on the yield surface (the margin), plane-strain and full 3D increments, per-bond
 // strengths (random cohesion / friction fields) and softening / hardening parameter sets.
 //
@@ -218,7 +218,7 @@ TEST(DruckerPragerBatch, RandomBatchesAgreeWithTheScalarUpdateLaneByLane)
 
 TEST(DruckerPragerBatch, PathsOfManyStepsStayWithTheScalarUpdate)
 {
-    // Eight bonds driven through 400 steps of random loading (shear, compression, extension): the
+    // A batch of bonds (all 16 lanes) driven through 400 steps of random loading (shear, compression, extension): the
     // batch and the scalar update side by side. With softening every lane stays bit-identical; without
     // hardening the round-off of the closed-form returns does not grow (a return mapping is
     // non-expansive), so 1e-11 of the stress scale after 400 steps bounds it with room.

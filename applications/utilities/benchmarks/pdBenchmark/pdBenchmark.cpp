@@ -155,19 +155,25 @@ double coreToCoreRoundTripNs()
     } line;
     std::atomic<bool> gaveUp{false};
     double seconds = 0;
+    constexpr long warmUp = 1000;
     omp_set_num_threads(2);
 #pragma omp parallel
     {
         const int me = omp_get_thread_num();
-        if (me < 2 && omp_get_num_threads() == 2) {
-            const auto t0 = std::chrono::steady_clock::now();
-            // Thread 0 writes the odd values, thread 1 the even ones, each after seeing the other's.
-            for (long v = me; v < 2 * roundTrips && !gaveUp.load(std::memory_order_relaxed); v += 2) {
-                for (long spins = 0; line.value.load(std::memory_order_acquire) != v; ++spins)
-                    if ((spins & 0xfff) == 0 && std::chrono::steady_clock::now() - t0 > std::chrono::seconds(2)) {
+        if (omp_get_num_threads() == 2) {
+            const auto start = std::chrono::steady_clock::now();
+            auto t0 = start;
+            // Thread 0 writes the odd values, thread 1 the even ones, each after seeing the other's;
+            // the clock starts after the first round trips (both threads running by then).
+            for (long v = me; v < 2 * (warmUp + roundTrips); v += 2) {
+                if (v == 2 * warmUp + me) t0 = std::chrono::steady_clock::now();
+                for (long spins = 1; line.value.load(std::memory_order_acquire) != v; ++spins)
+                    if ((spins & 0xfff) == 0 && (gaveUp.load(std::memory_order_relaxed) ||
+                                                 std::chrono::steady_clock::now() - start > std::chrono::seconds(2))) {
                         gaveUp = true; // the other thread is not running (an oversubscribed core)
                         break;
                     }
+                if (gaveUp.load(std::memory_order_relaxed)) break;
                 line.value.store(v + 1, std::memory_order_release);
             }
             if (me == 0) seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
