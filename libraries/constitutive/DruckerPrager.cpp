@@ -301,8 +301,8 @@ void DruckerPrager::correct(const Eigen::Matrix3d& trial, double cN, double phiN
 
 namespace {
 // The batched update works on eight lanes as one value (and on a batch's 16 as two of them, Two
-// below): GCC vector extensions, so that each operation below is one SIMD instruction (one AVX-512 register, or pieces of narrower
-// registers on other targets) whatever the auto-vectoriser decides. (Written as loops over lanes,
+// below): GCC vector extensions, so that each operation below is one SIMD instruction (one AVX-512
+// register, or pieces of narrower registers on other targets) whatever the auto-vectoriser decides. (Written as loops over lanes,
 // GCC 12 vectorised the arithmetic but left the loads of q through the lanes' pointers and the
 // square roots (std::sqrt's errno) scalar, and passed the lanes between scalar and vector loops
 // through memory, where every vector load of eight scalar stores waits for them to retire; with the

@@ -174,9 +174,9 @@ public:
     /// (The using-declaration keeps any other overload of the base, e.g. a batched one, visible.)
     using ConstitutiveModel::integrate;
     void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, double* q) const override;
-    /// The same update for up to `lanes` bonds (the vectorised 2D kernel), all 16 lanes at once as two
-    /// vectors of eight in SIMD registers (GCC vector extensions; AVX-512 gathers of the internal variables where the
-    /// target has them): the strength of each bond, the elastic predictor, ||s_tr||, the yield /
+    /// The same update for up to `lanes` bonds (the vectorised 2D kernel), all 16 lanes at once as
+    /// two vectors of eight in SIMD registers (GCC vector extensions; AVX-512 gathers of the internal
+    /// variables where the target has them): the strength of each bond, the elastic predictor, ||s_tr||, the yield /
     /// cut-off check and, without hardening (Hc = Hphi = Hpsi = 0), the closed-form return to the
     /// cone or to its apex, selected lane by lane. The other lanes (cut-off returns, any return with
     /// hardening, lanes within round-off of a surface) go through the scalar integrate() above.
