@@ -176,9 +176,9 @@ public:
     void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, double* q) const override;
     /// The same update for up to `lanes` bonds (the vectorised 2D kernel), all 16 lanes at once as
     /// two vectors of eight in SIMD registers (GCC vector extensions; AVX-512 gathers of the internal
-    /// variables where the target has them): the strength of each bond, the elastic predictor, ||s_tr||, the yield /
-    /// cut-off check and, without hardening (Hc = Hphi = Hpsi = 0), the closed-form return to the
-    /// cone or to its apex, selected lane by lane. The other lanes (cut-off returns, any return with
+    /// variables where the target has them): the strength of each bond, the elastic predictor,
+    /// ||s_tr||, the yield / cut-off check and, without hardening (Hc = Hphi = Hpsi = 0), the
+    /// closed-form return to the cone or to its apex, selected lane by lane. The other lanes (cut-off returns, any return with
     /// hardening, lanes within round-off of a surface) go through the scalar integrate() above.
     /// Elastic lanes are bit-identical to the scalar integrate() (its operations in its order; the
     /// library is compiled with -ffp-contract=off: no FMA fusion), so are all lanes of a model with
