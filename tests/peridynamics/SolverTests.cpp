@@ -8,6 +8,8 @@
 
 #include "TemporaryDirectory.hpp"
 #include "constitutive/LinearElastic.hpp"
+#include "core/Error.hpp"
+#include "core/Field.hpp"
 #include "core/FoamFile.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
 
@@ -220,6 +222,46 @@ TEST(Solver, OneAndTwoThreadsGiveTheSameBits)
     two->run(test::geostaticThenShaking(120 * dt), dt, nullptr, log);
     omp_set_num_threads(saved);
     test::expectSameBits(one->state(), two->state());
+}
+
+TEST(Solver, ARestartWithAnOutOfPlaneShearOrAnotherBondCountIsRefused)
+{
+    // Plane strain carries no sigma_xz, sigma_yz (the 2D stress update neither reads nor writes
+    // them), so a restart that has one is refused rather than silently dropped; a bondStress of
+    // another length is refused before anything of it is copied.
+    test::TemporaryDirectory dir;
+    ParticleCloud cloud;
+    auto writer = shakenSlope(cloud);
+    writer->initialiseAccelerations(Eigen::Vector2d(0, -9.81));
+    const auto restart = dir.path() / "restart";
+    writer->writeRestart(restart, 0.0);
+    const auto bondStressFile = restart / "bondStress";
+    const auto original = readField<SymmTensor>(bondStressFile);
+    const FieldWriteOptions binary{WriteFormat::binary, 17, "restart"};
+    auto refusal = [&](const std::vector<SymmTensor>& stress) {
+        writeField(bondStressFile, stress, binary);
+        auto reader = shakenSlope(cloud);
+        try {
+            reader->readRestart(restart);
+        } catch (const IOError& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    ASSERT_EQ(refusal(original), "accepted"); // the file as written reads back
+    for (const int k : {2, 4}) { // xz, yz of xx xy xz yy yz zz
+        auto stress = original;
+        stress[7].component[k] = 1.0;
+        const std::string message = refusal(stress);
+        EXPECT_NE(message.find("bond 7 has an out-of-plane shear stress"), std::string::npos) << message;
+        EXPECT_NE(message.find("bondStress"), std::string::npos) << message;
+    }
+    for (const std::size_t n : {original.size() - 1, original.size() + 1}) {
+        auto stress = original;
+        stress.resize(n);
+        const std::string message = refusal(stress);
+        EXPECT_NE(message.find("restart state has " + std::to_string(n) + " bonds"), std::string::npos) << message;
+    }
 }
 
 TEST(Solver, RandomPerturbationStaysBoundedWithoutZeroEnergyModes)
