@@ -302,11 +302,11 @@ void DruckerPrager::correct(const Eigen::Matrix3d& trial, double cN, double phiN
 namespace {
 // The batched update works on eight lanes as one value (and on a batch's 16 as two of them, Two
 // below): GCC vector extensions, so that each operation below is one SIMD instruction (one AVX-512
-// register, or pieces of narrower registers on other targets) whatever the auto-vectoriser decides. (Written as loops over lanes,
-// GCC 12 vectorised the arithmetic but left the loads of q through the lanes' pointers and the
-// square roots (std::sqrt's errno) scalar, and passed the lanes between scalar and vector loops
-// through memory, where every vector load of eight scalar stores waits for them to retire; with the
-// cache misses on q that was about 20 ns a bond on the slope benchmark.)
+// register, or pieces of narrower registers on other targets) whatever the auto-vectoriser decides.
+// (Written as loops over lanes, GCC 12 vectorised the arithmetic but left the loads of q through the
+// lanes' pointers and the square roots (std::sqrt's errno) scalar, and passed the lanes between
+// scalar and vector loops through memory, where every vector load of eight scalar stores waits for
+// them to retire; with the cache misses on q that was about 20 ns a bond on the slope benchmark.)
 constexpr int batchLanes = 8; // one AVX-512 register (ConstitutiveModel::lanes is two of them)
 using Lanes = double __attribute__((vector_size(batchLanes * sizeof(double))));
 using LaneMask = decltype(Lanes{} < Lanes{}); // 64-bit integer lanes, all bits set: true
@@ -446,13 +446,9 @@ Wide evolved(const Wide& x0, double H, double residual, const Wide& epsBar)
 
 void DruckerPrager::integrate(Batch& b) const
 {
-    if (b.count > 0) integrateLanes(b);
-}
-
-void DruckerPrager::integrateLanes(Batch& b) const
-{
     constexpr int L = ConstitutiveModel::lanes;
     const int count = std::min(L, b.count);
+    if (count <= 0) return;
     // The q pointers of the lanes; padding lanes (past count) read the dictionary's initial state
     // (paddingState_), so that all lanes compute something finite without reading their own pointers.
     static_assert(L == 16, "the lane indices below");
@@ -466,7 +462,7 @@ void DruckerPrager::integrateLanes(Batch& b) const
     // consecutive bonds: fetch the next batch's variables now, so that their cache misses overlap
     // with this batch's work. (A guess about the caller: a prefetch never faults; a wrong one only
     // costs its bandwidth.)
-    if (count > 0) {
+    {
         const char* next = reinterpret_cast<const char*>(b.q[count - 1] + nVariables);
         for (int line = 0; line < (L * nVariables * int(sizeof(double)) + 63) / 64 + 1; ++line)
             __builtin_prefetch(next + 64 * line, 1);

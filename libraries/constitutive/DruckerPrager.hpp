@@ -202,8 +202,6 @@ public:
     std::string describe() const override;
 
 private:
-    /// integrate(Batch&) for a batch of at least one lane.
-    void integrateLanes(Batch& batch) const;
     /// The return from the trial state (deviator sTrial of norm sNorm, mean stress pTrial) to the cone,
     /// to its apex, or (onCutoff) to the cone at p = tensionCutoff; returns the new epsBar.
     double plasticReturn(const Eigen::Matrix3d& sTrial, double sNorm, double pTrial, const double* q, bool onCutoff,

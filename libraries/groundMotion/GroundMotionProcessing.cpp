@@ -7,7 +7,6 @@
 #include "groundMotion/Integration.hpp"
 #include "groundMotion/TimeSeriesOperations.hpp"
 
-
 namespace periSlide {
 
 ProcessingSettings ProcessingSettings::read(const Dictionary& d, const std::function<double(const std::string&)>& fromControlDict)

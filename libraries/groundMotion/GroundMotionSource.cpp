@@ -30,9 +30,6 @@ std::uint64_t stableHash(const std::string& s)
     return h;
 }
 
-} // namespace
-
-namespace {
 /// `auto` resolved by the file's extension.
 std::string resolvedFormat(const std::filesystem::path& file, const std::string& format)
 {

@@ -93,7 +93,6 @@ void readValues(const std::filesystem::path& file, const std::vector<std::string
     }
 }
 
-
 std::vector<std::string> splitCommas(const std::string& s)
 {
     std::vector<std::string> parts;

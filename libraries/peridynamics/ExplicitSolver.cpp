@@ -313,7 +313,8 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
         extra += " " + variable;
     }
     writeRestart(dir / "restart", time);
-    log << "    wrote D U sigma damage" << extra << " and restart/ to " << dir.string() << (DeferredPublication::current() ? " (synced to disk in the background)" : "") << "\n";
+    log << "    wrote D U sigma damage" << extra << " and restart/ to " << dir.string()
+        << (DeferredPublication::current() ? " (synced to disk in the background)" : "") << "\n";
 }
 
 template <int Dim> void ExplicitSolver<Dim>::writeRestart(const std::filesystem::path& dir, double time) const
@@ -386,7 +387,7 @@ template <int Dim> void ExplicitSolver<Dim>::readRestart(const std::filesystem::
     for (std::size_t b = 0; b < intact.size(); ++b) s.bonds.intact[b] = static_cast<std::uint8_t>(intact[b]);
     const auto counters = readField<label>(dir / "counters");
     const auto scalars = readField<double>(dir / "scalars");
-    if (counters.size() != 3 || scalars.size() != 2 || s.x.size() != model_.nParticles() || stress.size() != model_.nBonds())
+    if (counters.size() != 3 || scalars.size() != 2 || s.x.size() != model_.nParticles())
         throw IOError((dir).string(), "restart state is incomplete or of another size");
     s.step = counters[0];
     s.stage = counters[1];

@@ -269,7 +269,7 @@ int main(int argc, char** argv)
                         materialName + "'");
         if (args.found("threads")) threadCounts = {static_cast<int>(args.optionInteger("threads"))};
         const int steps = args.found("steps") ? static_cast<int>(args.optionInteger("steps")) : 2000;
-        if (std::find_if(threadCounts.begin(), threadCounts.end(), [](int t) { return t > 1; }) != threadCounts.end()) {
+        if (std::any_of(threadCounts.begin(), threadCounts.end(), [](int t) { return t > 1; })) {
             const double ns = coreToCoreRoundTripNs();
             std::cout << "core to core : " << (ns > 0 ? formatNumber(std::round(ns)) + " ns a round trip of one cache line between threads 0 and 1"
                                                       : std::string("not measured (the two threads did not run at the same time)"))
