@@ -162,7 +162,9 @@ private:
     std::vector<std::size_t> invertedParticles_;
     bool precomputed_ = true;
     mutable std::vector<Vec> t_;          // force state per bond (time-loop work array)
-    std::vector<std::vector<double>> scratch_; // per thread
+    // This thread's scratch (scratchSize() doubles; scratch_ has a slot for every thread).
+    double* threadScratch();
+    std::vector<std::vector<double>> scratch_; // per thread, each allocated by its thread
 };
 
 extern template class BondAssociatedModel<2>;
