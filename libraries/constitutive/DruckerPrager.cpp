@@ -219,7 +219,8 @@ void DruckerPrager::setInitialStrength(double* q, double c0, double phi0, double
 {
     q[initialCohesion] = q[cohesion] = c0;
     q[initialFrictionAngle] = q[frictionAngle] = phi0;
-    q[initialDilationAngle] = q[dilationAngle] = psi0;
+    q[initialDilationAngle] = psi0;
+    q[dilationAngle] = std::min(psi0, phi0); // as strengthAt() gives it: no dilation beyond friction
     q[equivalentPlasticStrain] = 0.0;
 }
 
@@ -502,7 +503,7 @@ void DruckerPrager::integrate(Batch& b) const
     // bit-identical; epsBar gets ||s_tr|| / 2 mu with ||s_tr|| summed in another order). Returns to the
     // cut-off, and every return with hardening, are the scalar code's.
     const double twoMu = 2.0 * mu_, lambda = lambda_, K = K_, cutoff = par_.tensionCutoff;
-    const bool closedFormCone = par_.Hc == 0.0 && par_.Hphi == 0.0 && par_.Hpsi == 0.0;
+    const bool noHardening = par_.Hc == 0.0 && par_.Hphi == 0.0 && par_.Hpsi == 0.0;
     constexpr double margin = 1e-12;
     // xx xy xz yy yz zz, as in the Batch.
     Wide t[6];
@@ -541,7 +542,7 @@ void DruckerPrager::integrate(Batch& b) const
         const Wide rApex = sN - twoMu * dgammaApex - (Ac - B * (pl - K * Bpsi * dgammaApex));
         dgamma = fTrial / (twoMu + B * K * Bpsi);
         const Wide pReturned = pl - dgamma * K * Bpsi;
-        const WideMask plastic = allLanes(closedFormCone) & psiCached & (fTrial - margin * scale > 0.0);
+        const WideMask plastic = allLanes(noHardening) & psiCached & (fTrial - margin * scale > 0.0);
         const Wide apexMargin = margin * (scale + absolute(apexTerm));
         coneOk = plastic & (sN > 0.0) & (rApex + apexMargin < 0.0) &
                  (pReturned + margin * (diagonal + absolute(pReturned)) <= cutoff);
@@ -563,19 +564,25 @@ void DruckerPrager::integrate(Batch& b) const
 
     // The strength the scalar code stores (without hardening a return leaves it unchanged), for all
     // lanes: the lanes left to the scalar code keep their epsBar here (correct() below reads it) and
-    // get their c, phi, psi from correct().
+    // get their c, phi, psi from correct(). Without hardening c, phi, psi are the initial values
+    // for good (evolved() returns c0, phi0 and psi0 clamped to phi0, which setInitialStrength
+    // stores as the current values too): only epsBar is stored (three scalar stores a lane fewer).
     {
         double eps[L], c[L], phi[L], psi[L];
         store(select(returned, epsBar + sqrtTwoThirds * select(coneOk, dgamma, dgammaApex), epsBar), eps);
-        store(cN, c);
-        store(phiN, phi);
-        store(psiN, psi);
-        for (int l = 0; l < count; ++l) {
-            double* q = b.q[l];
-            q[equivalentPlasticStrain] = eps[l];
-            q[cohesion] = c[l];
-            q[frictionAngle] = phi[l];
-            q[dilationAngle] = psi[l];
+        if (noHardening) {
+            for (int l = 0; l < count; ++l) b.q[l][equivalentPlasticStrain] = eps[l];
+        } else {
+            store(cN, c);
+            store(phiN, phi);
+            store(psiN, psi);
+            for (int l = 0; l < count; ++l) {
+                double* q = b.q[l];
+                q[equivalentPlasticStrain] = eps[l];
+                q[cohesion] = c[l];
+                q[frictionAngle] = phi[l];
+                q[dilationAngle] = psi[l];
+            }
         }
     }
 

@@ -87,7 +87,10 @@ LaneInput randomLane(const DruckerPrager& m, Kind kind, bool planeStrain, std::m
     // and an earlier plastic history.
     const double c0 = par.cohesion * (0.5 + u(rng));
     const double phi0 = u(rng) < 0.3 ? par.frictionAngle * (0.8 + 0.2 * u(rng)) : par.frictionAngle;
-    m.setInitialStrength(in.q.data(), c0, phi0, std::min(par.dilationAngle, phi0));
+    // Sometimes a dilation angle above the friction angle (a per-bond field can give one): the
+    // current psi is phi there, whether or not the lane yields.
+    const double psi0 = u(rng) < 0.1 ? phi0 + 5.0 : std::min(par.dilationAngle, phi0);
+    m.setInitialStrength(in.q.data(), c0, phi0, psi0);
     if (u(rng) < 0.5) in.q[DruckerPrager::equivalentPlasticStrain] = 0.05 * u(rng);
     const auto [c, phi, psi] = m.strengthAt(in.q.data(), in.q[DruckerPrager::equivalentPlasticStrain]);
     const double A = DruckerPrager::coefficientA(phi * degree, par.beta);
