@@ -17,16 +17,43 @@ static_assert(sizeof(double) == 8 && sizeof(label) == 8, "binary fields assume 6
 // Components as doubles or labels, for both formats.
 template <class T> constexpr bool isLabel = std::is_same_v<T, label>;
 
-template <class T> void writeAsciiItem(std::ostream& os, const T& v)
+// One number as `os << std::setprecision(precision) << x` writes it (printf's %.*g, which
+// std::to_chars with chars_format::general reproduces), without the stream's cost per number
+// (glibc's printf formats a double through multiple-precision arithmetic): the tutorial's sigma
+// and D (2040 particles, 8 digits) took 9.8 ms through the stream, 3.1-3.7 ms this way.
+template <class T> void appendNumber(std::string& out, T x, int precision)
+{
+    char buffer[128];
+    std::to_chars_result r{};
+    if constexpr (isLabel<T>) r = std::to_chars(buffer, buffer + sizeof buffer, x);
+    else r = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, precision);
+    if (r.ec == std::errc()) {
+        out.append(buffer, r.ptr);
+    } else { // a precision beyond what fits (more digits than a double has)
+        std::ostringstream os;
+        os << std::setprecision(precision) << x;
+        out += os.str();
+    }
+}
+
+template <class T> void appendAsciiItem(std::string& out, const T& v, int precision)
 {
     if constexpr (std::is_same_v<T, double> || std::is_same_v<T, label>) {
-        os << v;
+        appendNumber(out, v, precision);
     } else if constexpr (std::is_same_v<T, Vector3>) {
-        os << '(' << v[0] << ' ' << v[1] << ' ' << v[2] << ')';
+        out += '(';
+        for (int i = 0; i < 3; ++i) {
+            if (i) out += ' ';
+            appendNumber(out, v[i], precision);
+        }
+        out += ')';
     } else {
-        os << '(';
-        for (int i = 0; i < 6; ++i) os << (i ? " " : "") << v.component[i];
-        os << ')';
+        out += '(';
+        for (int i = 0; i < 6; ++i) {
+            if (i) out += ' ';
+            appendNumber(out, v.component[i], precision);
+        }
+        out += ')';
     }
 }
 
@@ -133,15 +160,26 @@ void writeField(const std::filesystem::path& path, const std::vector<T>& values,
         os << values.size() << "\n(";
         if (options.format == WriteFormat::binary) {
             constexpr std::size_t itemBytes = FieldTraits<T>::nComponents * 8;
-            for (const auto& v : values) os.write(rawBytes(v), itemBytes);
-            os << ")\n";
-        } else {
-            os << "\n" << std::setprecision(options.precision);
-            for (const auto& v : values) {
-                writeAsciiItem(os, v);
-                os << '\n';
+            // The items' components back to back: one write (52k bond stresses 10-13 -> 3.3-3.8 ms,
+            // file sync included).
+            if constexpr (sizeof(T) == itemBytes) {
+                if (!values.empty()) os.write(rawBytes(values.front()), static_cast<std::streamsize>(values.size() * itemBytes));
+            } else {
+                for (const auto& v : values) os.write(rawBytes(v), itemBytes);
             }
             os << ")\n";
+        } else {
+            os << "\n";
+            std::string text;
+            for (const auto& v : values) {
+                appendAsciiItem(text, v, options.precision);
+                text += '\n';
+                if (text.size() >= (std::size_t{1} << 16)) {
+                    os << text;
+                    text.clear();
+                }
+            }
+            os << text << ")\n";
         }
         os << "\n// ************************************************************************* //\n";
     });

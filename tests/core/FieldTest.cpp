@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 
@@ -99,6 +100,39 @@ TEST(Field, AsciiRoundTripsToTheWrittenPrecision)
     std::vector<label> labels{3, 1, 4, 1, 5};
     writeField(dir.path() / "l", labels);
     EXPECT_EQ(readField<label>(dir.path() / "l"), labels);
+}
+
+TEST(Field, AsciiNumbersAreWhatPrintfGivesAtTheWrittenPrecision)
+{
+    // The text of each number is C's printf("%.*g") (what an iostream with setprecision writes),
+    // whichever way the writer formats it; a precision of 120 is past the writer's buffer.
+    test::TemporaryDirectory dir;
+    std::vector<double> values = randomScalars(200);
+    for (const double x : {0.0, -0.0, 1.0, -2.5, 1e-300, 4.9e-324, 1.7976931348623157e308, 123456789.0, 0.1, 1e21, -3e-7})
+        values.push_back(x);
+    for (int digits : {3, 8, 17, 40, 120}) {
+        writeField(dir.path() / "s", values, {WriteFormat::ascii, digits, "0"});
+        std::ifstream in(dir.path() / "s");
+        std::string line;
+        while (std::getline(in, line) && line != "(") {
+        }
+        for (const double x : values) {
+            ASSERT_TRUE(std::getline(in, line));
+            std::vector<char> expected(std::snprintf(nullptr, 0, "%.*g", digits, x) + 1);
+            std::snprintf(expected.data(), expected.size(), "%.*g", digits, x);
+            EXPECT_EQ(line, std::string(expected.data())) << digits << " digits";
+        }
+        ASSERT_TRUE(std::getline(in, line));
+        EXPECT_EQ(line, ")");
+    }
+    std::vector<Vector3> vectors{{0.1, -2.5, 1e-9}};
+    writeField(dir.path() / "v", vectors, {WriteFormat::ascii, 4, "0"});
+    std::ifstream in(dir.path() / "v");
+    std::string line;
+    while (std::getline(in, line) && line != "(") {
+    }
+    std::getline(in, line);
+    EXPECT_EQ(line, "(0.1 -2.5 1e-09)");
 }
 
 TEST(Field, UniformListsRead)
