@@ -63,15 +63,16 @@ FamilyView<Dim> ClassicCorrespondenceModel<Dim>::familyView(std::size_t A, const
 template <int Dim>
 void ClassicCorrespondenceModel<Dim>::runKernel(const std::vector<Vec>& x, BondState<Dim>& state, bool update)
 {
-    const int threads = omp_get_max_threads();
-    if (static_cast<int>(scratch_.size()) < threads) scratch_.assign(threads, std::vector<Vec>(2 * std::max(maxFamily_, 1)));
+    if (static_cast<int>(scratch_.size()) < omp_get_max_threads()) scratch_.resize(omp_get_max_threads());
     const std::int64_t n = static_cast<std::int64_t>(nParticles());
     const int nq = state.nInternal;
     const auto& Kinv = gradient_->shapeTensorInverses();
     bool inverted = false;
 #pragma omp parallel reduction(|| : inverted) if (n >= parallelThreshold)
     {
+        // Allocated by the thread that uses it (see BondAssociatedModel::threadScratch).
         std::vector<Vec>& scratch = scratch_[omp_get_thread_num()];
+        if (scratch.empty()) scratch.assign(2 * std::max(maxFamily_, 1), Vec::Zero());
 #pragma omp for schedule(dynamic, 64)
         for (std::int64_t A = 0; A < n; ++A) {
             const std::int64_t o = families_.offsets[A], end = families_.offsets[A + 1];

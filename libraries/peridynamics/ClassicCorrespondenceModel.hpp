@@ -64,7 +64,7 @@ private:
     std::optional<ParticleDeformationGradient<Dim>> gradient_;
     std::unique_ptr<CorrespondenceStabilisation<Dim>> stabilisation_;
     std::vector<Vec> t_; // force state per bond (time-loop work array)
-    std::vector<std::vector<Vec>> scratch_; // per thread: xi and Y of one family
+    std::vector<std::vector<Vec>> scratch_; // per thread, allocated by it: xi and Y of one family
 };
 
 extern template class ClassicCorrespondenceModel<2>;
