@@ -564,25 +564,21 @@ void DruckerPrager::integrate(Batch& b) const
 
     // The strength the scalar code stores (without hardening a return leaves it unchanged), for all
     // lanes: the lanes left to the scalar code keep their epsBar here (correct() below reads it) and
-    // get their c, phi, psi from correct(). Without hardening c, phi, psi are the initial values
-    // for good (evolved() returns c0, phi0 and psi0 clamped to phi0, which setInitialStrength
-    // stores as the current values too): only epsBar is stored (three scalar stores a lane fewer).
+    // get their c, phi, psi from correct(). (Stored even without hardening, where they do not
+    // change: a solver may have set the initial values alone, by name, or restarted from a state
+    // with other hardening moduli; skipping these stores saved about 1 % of a step.)
     {
         double eps[L], c[L], phi[L], psi[L];
         store(select(returned, epsBar + sqrtTwoThirds * select(coneOk, dgamma, dgammaApex), epsBar), eps);
-        if (noHardening) {
-            for (int l = 0; l < count; ++l) b.q[l][equivalentPlasticStrain] = eps[l];
-        } else {
-            store(cN, c);
-            store(phiN, phi);
-            store(psiN, psi);
-            for (int l = 0; l < count; ++l) {
-                double* q = b.q[l];
-                q[equivalentPlasticStrain] = eps[l];
-                q[cohesion] = c[l];
-                q[frictionAngle] = phi[l];
-                q[dilationAngle] = psi[l];
-            }
+        store(cN, c);
+        store(phiN, phi);
+        store(psiN, psi);
+        for (int l = 0; l < count; ++l) {
+            double* q = b.q[l];
+            q[equivalentPlasticStrain] = eps[l];
+            q[cohesion] = c[l];
+            q[frictionAngle] = phi[l];
+            q[dilationAngle] = psi[l];
         }
     }
 

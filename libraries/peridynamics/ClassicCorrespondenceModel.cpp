@@ -72,7 +72,8 @@ void ClassicCorrespondenceModel<Dim>::runKernel(const std::vector<Vec>& x, BondS
     {
         // Allocated by the thread that uses it (see BondAssociatedModel::threadScratch).
         std::vector<Vec>& scratch = scratch_[omp_get_thread_num()];
-        if (scratch.empty()) scratch.assign(2 * std::max(maxFamily_, 1), Vec::Zero());
+        const std::size_t need = 2 * static_cast<std::size_t>(std::max(maxFamily_, 1));
+        if (scratch.size() < need) scratch.assign(need, Vec::Zero());
 #pragma omp for schedule(dynamic, 64)
         for (std::int64_t A = 0; A < n; ++A) {
             const std::int64_t o = families_.offsets[A], end = families_.offsets[A + 1];

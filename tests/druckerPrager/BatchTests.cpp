@@ -91,6 +91,9 @@ LaneInput randomLane(const DruckerPrager& m, Kind kind, bool planeStrain, std::m
     // current psi is phi there, whether or not the lane yields.
     const double psi0 = u(rng) < 0.1 ? phi0 + 5.0 : std::min(par.dilationAngle, phi0);
     m.setInitialStrength(in.q.data(), c0, phi0, psi0);
+    // Sometimes the initial cohesion set alone, by name, as a solver that knows only the variables'
+    // names does: the current value is stale until the update writes it.
+    if (u(rng) < 0.1) in.q[DruckerPrager::cohesion] = par.cohesion;
     if (u(rng) < 0.5) in.q[DruckerPrager::equivalentPlasticStrain] = 0.05 * u(rng);
     const auto [c, phi, psi] = m.strengthAt(in.q.data(), in.q[DruckerPrager::equivalentPlasticStrain]);
     const double A = DruckerPrager::coefficientA(phi * degree, par.beta);
