@@ -10,7 +10,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <random>
+#include <utility>
 
 using namespace periSlide;
 
@@ -108,7 +110,9 @@ TEST(Field, AsciiNumbersAreWhatPrintfGivesAtTheWrittenPrecision)
     // whichever way the writer formats it; a precision of 120 is past the writer's buffer.
     test::TemporaryDirectory dir;
     std::vector<double> values = randomScalars(200);
-    for (const double x : {0.0, -0.0, 1.0, -2.5, 1e-300, 4.9e-324, 1.7976931348623157e308, 123456789.0, 0.1, 1e21, -3e-7})
+    for (const double x : {0.0, -0.0, 1.0, -2.5, 1e-300, 4.9e-324, 1.7976931348623157e308, 123456789.0, 0.1, 1e21, -3e-7,
+                           std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN()})
         values.push_back(x);
     for (int digits : {3, 8, 17, 40, 120}) {
         writeField(dir.path() / "s", values, {WriteFormat::ascii, digits, "0"});
@@ -133,6 +137,18 @@ TEST(Field, AsciiNumbersAreWhatPrintfGivesAtTheWrittenPrecision)
     }
     std::getline(in, line);
     EXPECT_EQ(line, "(0.1 -2.5 1e-09)");
+    std::vector<SymmTensor> tensors(1);
+    tensors[0].component = {1.5, -0.0, 2e-300, 123456, 0.25, -7};
+    std::vector<label> labels{0, -3, std::numeric_limits<label>::min()};
+    writeField(dir.path() / "t", tensors, {WriteFormat::ascii, 3, "0"});
+    writeField(dir.path() / "l", labels, {WriteFormat::ascii, 3, "0"});
+    for (const auto& [file, expected] : {std::pair<std::string, std::string>{"t", "(1.5 -0 2e-300 1.23e+05 0.25 -7)"},
+                                         {"l", "-9223372036854775808"}}) {
+        std::ifstream f(dir.path() / file);
+        std::string last, text;
+        while (std::getline(f, text) && text != ")") last = text;
+        EXPECT_EQ(last, expected) << file;
+    }
 }
 
 TEST(Field, UniformListsRead)
