@@ -503,7 +503,7 @@ void DruckerPrager::integrate(Batch& b) const
     // bit-identical; epsBar gets ||s_tr|| / 2 mu with ||s_tr|| summed in another order). Returns to the
     // cut-off, and every return with hardening, are the scalar code's.
     const double twoMu = 2.0 * mu_, lambda = lambda_, K = K_, cutoff = par_.tensionCutoff;
-    const bool noHardening = par_.Hc == 0.0 && par_.Hphi == 0.0 && par_.Hpsi == 0.0;
+    const bool closedFormCone = par_.Hc == 0.0 && par_.Hphi == 0.0 && par_.Hpsi == 0.0;
     constexpr double margin = 1e-12;
     // xx xy xz yy yz zz, as in the Batch.
     Wide t[6];
@@ -542,7 +542,7 @@ void DruckerPrager::integrate(Batch& b) const
         const Wide rApex = sN - twoMu * dgammaApex - (Ac - B * (pl - K * Bpsi * dgammaApex));
         dgamma = fTrial / (twoMu + B * K * Bpsi);
         const Wide pReturned = pl - dgamma * K * Bpsi;
-        const WideMask plastic = allLanes(noHardening) & psiCached & (fTrial - margin * scale > 0.0);
+        const WideMask plastic = allLanes(closedFormCone) & psiCached & (fTrial - margin * scale > 0.0);
         const Wide apexMargin = margin * (scale + absolute(apexTerm));
         coneOk = plastic & (sN > 0.0) & (rApex + apexMargin < 0.0) &
                  (pReturned + margin * (diagonal + absolute(pReturned)) <= cutoff);

@@ -178,8 +178,9 @@ public:
     /// two vectors of eight in SIMD registers (GCC vector extensions; AVX-512 gathers of the internal
     /// variables where the target has them): the strength of each bond, the elastic predictor,
     /// ||s_tr||, the yield / cut-off check and, without hardening (Hc = Hphi = Hpsi = 0), the
-    /// closed-form return to the cone or to its apex, selected lane by lane. The other lanes (cut-off returns, any return with
-    /// hardening, lanes within round-off of a surface) go through the scalar integrate() above.
+    /// closed-form return to the cone or to its apex, selected lane by lane. The other lanes
+    /// (cut-off returns, any return with hardening, lanes within round-off of a surface) go through
+    /// the scalar integrate() above.
     /// Elastic lanes are bit-identical to the scalar integrate() (its operations in its order; the
     /// library is compiled with -ffp-contract=off: no FMA fusion), so are all lanes of a model with
     /// hardening; cone and apex returns without hardening agree with it to round-off (about 1e-15

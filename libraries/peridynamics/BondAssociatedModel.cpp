@@ -697,30 +697,17 @@ template <int Dim> std::size_t BondAssociatedModel<Dim>::scratchSize() const
     return particleScratchSize() + 2 * Dim * Dim * chunkStride_;
 }
 
-template <int Dim> double* BondAssociatedModel<Dim>::threadScratch()
-{
-    // Allocated and first written by the thread that uses it, never by the master thread for all
-    // of them. On the 2-core VM of the benchmarks, with its two cores far apart (a 500-600 ns
-    // round trip of a cache line), scratch that the master thread had allocated for the other
-    // thread made that thread's pair products 40-60 % slower (its stores to the scratch held up
-    // the loads that followed them) and the two-thread step 0.85 -> 0.71 ms; the same scratch
-    // allocated by the master with 8 KiB between the threads' parts gained little.
-    std::vector<double>& mine = scratch_[omp_get_thread_num()];
-    if (mine.size() < scratchSize()) mine = std::vector<double>(scratchSize());
-    return mine.data();
-}
-
 template <int Dim>
 void BondAssociatedModel<Dim>::runKernel(const std::vector<Vec>& x, BondState<Dim>& state, bool update)
 {
-    if (static_cast<int>(scratch_.size()) < omp_get_max_threads()) scratch_.resize(omp_get_max_threads());
+    scratch_.prepare();
     const std::int64_t n = static_cast<std::int64_t>(nParticles());
     bool anyInverted = false;
     const bool flatStressUpdate = Dim == 2 && update && precomputed_ &&
                                   properties_.forceState == PeridynamicProperties::ForceState::variational;
 #pragma omp parallel reduction(|| : anyInverted) if (n >= parallelThreshold)
     {
-        double* scratch = threadScratch();
+        double* scratch = scratch_.mine(scratchSize()).data();
         if (flatStressUpdate) {
             // The same chunks on the same thread from step to step, as far as the balance allows.
 #pragma omp single
@@ -751,11 +738,11 @@ template <int Dim>
 void BondAssociatedModel<Dim>::recomputeForceStates(const std::vector<Vec>& x, BondState<Dim>& state,
                                                     const std::vector<std::size_t>& particles)
 {
-    if (static_cast<int>(scratch_.size()) < omp_get_max_threads()) scratch_.resize(omp_get_max_threads());
+    scratch_.prepare();
     const std::int64_t m = static_cast<std::int64_t>(particles.size());
 #pragma omp parallel if (m >= 256)
     {
-        double* scratch = threadScratch();
+        double* scratch = scratch_.mine(scratchSize()).data();
 #pragma omp for schedule(dynamic, 16)
         for (std::int64_t k = 0; k < m; ++k) {
             bool inverted = false;

@@ -33,6 +33,7 @@
 #include "particles/ParticleCloud.hpp"
 #include "peridynamics/Families.hpp"
 #include "peridynamics/CorrespondenceModelBase.hpp"
+#include "peridynamics/PerThreadScratch.hpp"
 #include "peridynamics/PeridynamicProperties.hpp"
 
 #include <Eigen/Core>
@@ -162,9 +163,7 @@ private:
     std::vector<std::size_t> invertedParticles_;
     bool precomputed_ = true;
     mutable std::vector<Vec> t_;          // force state per bond (time-loop work array)
-    // This thread's scratch (scratchSize() doubles; scratch_ has a slot for every thread).
-    double* threadScratch();
-    std::vector<std::vector<double>> scratch_; // per thread, each allocated by its thread
+    PerThreadScratch<double> scratch_; // scratchSize() doubles a thread
 };
 
 extern template class BondAssociatedModel<2>;

@@ -6,7 +6,6 @@
 #include "peridynamics/InfluenceFunction.hpp"
 
 #include <Eigen/Dense>
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -63,17 +62,14 @@ FamilyView<Dim> ClassicCorrespondenceModel<Dim>::familyView(std::size_t A, const
 template <int Dim>
 void ClassicCorrespondenceModel<Dim>::runKernel(const std::vector<Vec>& x, BondState<Dim>& state, bool update)
 {
-    if (static_cast<int>(scratch_.size()) < omp_get_max_threads()) scratch_.resize(omp_get_max_threads());
+    scratch_.prepare();
     const std::int64_t n = static_cast<std::int64_t>(nParticles());
     const int nq = state.nInternal;
     const auto& Kinv = gradient_->shapeTensorInverses();
     bool inverted = false;
 #pragma omp parallel reduction(|| : inverted) if (n >= parallelThreshold)
     {
-        // Allocated by the thread that uses it (see BondAssociatedModel::threadScratch).
-        std::vector<Vec>& scratch = scratch_[omp_get_thread_num()];
-        const std::size_t need = 2 * static_cast<std::size_t>(std::max(maxFamily_, 1));
-        if (scratch.size() < need) scratch.assign(need, Vec::Zero());
+        std::vector<Vec>& scratch = scratch_.mine(2 * static_cast<std::size_t>(std::max(maxFamily_, 1)));
 #pragma omp for schedule(dynamic, 64)
         for (std::int64_t A = 0; A < n; ++A) {
             const std::int64_t o = families_.offsets[A], end = families_.offsets[A + 1];

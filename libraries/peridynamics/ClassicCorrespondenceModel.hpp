@@ -18,6 +18,7 @@
 #include "peridynamics/CorrespondenceStabilisation.hpp"
 #include "peridynamics/ParticleDeformationGradient.hpp"
 #include "peridynamics/CorrespondenceModelBase.hpp"
+#include "peridynamics/PerThreadScratch.hpp"
 
 #include <memory>
 #include <optional>
@@ -64,7 +65,7 @@ private:
     std::optional<ParticleDeformationGradient<Dim>> gradient_;
     std::unique_ptr<CorrespondenceStabilisation<Dim>> stabilisation_;
     std::vector<Vec> t_; // force state per bond (time-loop work array)
-    std::vector<std::vector<Vec>> scratch_; // per thread, allocated by it: xi and Y of one family
+    PerThreadScratch<Vec> scratch_; // xi and Y of one family
 };
 
 extern template class ClassicCorrespondenceModel<2>;

@@ -2,7 +2,6 @@
 
 #include "core/Error.hpp"
 
-#include <omp.h>
 
 #include <algorithm>
 #include <sstream>
@@ -63,14 +62,12 @@ auto MaterialFailure<Dim>::apply(const std::vector<Vec>& x, BondState<Dim>& stat
     if (!model.invertedParticles().empty() && !particleFailure_) model.throwIfInverted();
     std::vector<std::size_t> queue;
     if (criterion_) {
-        const int threads = omp_get_max_threads();
-        if (static_cast<int>(currentLength_.size()) < threads)
-            currentLength_.assign(threads, std::vector<double>(static_cast<std::size_t>(fam.maxFamilySize())));
+        currentLength_.prepare();
         const int nq = state.nInternal;
         // The criterion's verdict per bond (each thread writes its own particles' bonds only).
 #pragma omp parallel if (n >= parallelThreshold)
         {
-            double* l = currentLength_[omp_get_thread_num()].data();
+            double* l = currentLength_.mine(static_cast<std::size_t>(fam.maxFamilySize())).data();
 #pragma omp for schedule(dynamic, 64)
             for (std::int64_t A = 0; A < n; ++A) {
                 const std::int64_t o = fam.offsets[A];

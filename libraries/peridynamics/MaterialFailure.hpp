@@ -22,6 +22,7 @@
 
 #include "constitutive/ConstitutiveModel.hpp"
 #include "peridynamics/BondFailureCriterion.hpp"
+#include "peridynamics/PerThreadScratch.hpp"
 #include "peridynamics/PeridynamicModel.hpp"
 
 #include <Eigen/Core>
@@ -71,7 +72,7 @@ private:
     std::vector<double> referenceLength_; // |xi| per bond
     std::vector<std::uint8_t> breaks_;    // per bond: the criterion's verdict for this step
     std::vector<std::uint8_t> queued_;    // per particle, for settle()
-    std::vector<std::vector<double>> currentLength_; // per thread: |Y| of one family
+    PerThreadScratch<double> currentLength_; // |Y| of one family
 };
 
 /// Particles with bonds and none of them intact (written as the `failed` field).

@@ -225,9 +225,10 @@ TEST(DruckerPragerBatch, RandomBatchesAgreeWithTheScalarUpdateLaneByLane)
 TEST(DruckerPragerBatch, PathsOfManyStepsStayWithTheScalarUpdate)
 {
     // A full batch of bonds (16 lanes) driven through 400 steps of random loading (shear,
-    // compression, extension): the batch and the scalar update side by side. With softening every lane stays bit-identical; without
-    // hardening the round-off of the closed-form returns does not grow (a return mapping is
-    // non-expansive), so 1e-11 of the stress scale after 400 steps bounds it with room.
+    // compression, extension): the batch and the scalar update side by side. With softening every
+    // lane stays bit-identical; without hardening the round-off of the closed-form returns does not
+    // grow (a return mapping is non-expansive), so 1e-11 of the stress scale after 400 steps bounds
+    // it with room.
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-1, 1);
     for (const auto& nm : models()) {
