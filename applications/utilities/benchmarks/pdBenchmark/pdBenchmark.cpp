@@ -19,6 +19,7 @@
 #include "core/Application.hpp"
 #include "core/ArgumentParser.hpp"
 #include "core/Dictionary.hpp"
+#include "particles/ParticleOrdering.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
 
 #include <omp.h>
@@ -35,6 +36,16 @@ using namespace periSlide;
 
 namespace {
 
+// One material, ids in order, and the particles in the order blockParticles gives them
+// (particles/ParticleOrdering), so that the benchmark measures what the tutorial runs.
+ParticleCloud finishedCloud(ParticleCloud c)
+{
+    c.material.assign(c.size(), 0);
+    c.globalId.resize(c.size());
+    for (std::size_t i = 0; i < c.size(); ++i) c.globalId[i] = static_cast<label>(i);
+    return reorderedCloud(c, bandwidthReducingOrder(c.positions, c.nDim, c.dx));
+}
+
 ParticleCloud slopeCloud()
 {
     // Cell centres inside the polygon (0 0) (60 0) (40 10) (0 10) of the tutorial.
@@ -48,10 +59,7 @@ ParticleCloud slopeCloud()
             c.positions.emplace_back(x, y, 0);
             c.volumes.push_back(c.dx * c.dx);
         }
-    c.material.assign(c.size(), 0);
-    c.globalId.resize(c.size());
-    for (std::size_t i = 0; i < c.size(); ++i) c.globalId[i] = static_cast<label>(i);
-    return c;
+    return finishedCloud(std::move(c));
 }
 
 ParticleCloud blockCloud(int n)
@@ -65,10 +73,7 @@ ParticleCloud blockCloud(int n)
                 c.positions.emplace_back((i + 0.5) * c.dx, (j + 0.5) * c.dx, (k + 0.5) * c.dx);
                 c.volumes.push_back(c.dx * c.dx * c.dx);
             }
-    c.material.assign(c.size(), 0);
-    c.globalId.resize(c.size());
-    for (std::size_t i = 0; i < c.size(); ++i) c.globalId[i] = static_cast<label>(i);
-    return c;
+    return finishedCloud(std::move(c));
 }
 
 std::vector<int> threadCounts = {1, 2};
