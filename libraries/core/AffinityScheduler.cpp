@@ -22,25 +22,31 @@ void AffinityScheduler::reset(std::int64_t nItems, int nThreads)
     // cores moves the split instead of being stolen anew every round; a stolen item's data then
     // went to the thief's core and back every step (measured on the 2-core VM when its cores were
     // far apart: 4 % a step).
-    bool reuse = false;
     if (nThreads != nThreads_) {
         ranges_ = std::make_unique<Range[]>(nThreads);
-        taken_ = std::make_unique<Taken[]>(nThreads);
+        taken_ = std::make_unique<Taken[]>(nThreads); // no takings: the equal split
         nThreads_ = nThreads;
-    } else if (nItems == nItems_) {
-        std::int64_t sum = 0;
-        for (int t = 0; t < nThreads; ++t) sum += taken_[t].n;
-        reuse = sum == nItems;
     }
-    const auto n = static_cast<std::uint64_t>(nItems);
-    std::uint64_t end = 0;
     for (int t = 0; t < nThreads; ++t) {
-        const std::uint64_t begin = reuse ? end : n * t / nThreads;
-        end = reuse ? begin + static_cast<std::uint64_t>(taken_[t].n) : n * (t + 1) / nThreads;
-        ranges_[t].bounds.store(pack(begin, end), std::memory_order_relaxed);
+        const auto [begin, end] = plannedRange(nItems, nThreads, t);
+        ranges_[t].bounds.store(pack(static_cast<std::uint64_t>(begin), static_cast<std::uint64_t>(end)), std::memory_order_relaxed);
     }
     for (int t = 0; t < nThreads; ++t) taken_[t].n = 0;
     nItems_ = nItems;
+}
+
+std::pair<std::int64_t, std::int64_t> AffinityScheduler::plannedRange(std::int64_t nItems, int nThreads, int thread) const
+{
+    bool reuse = nThreads == nThreads_ && nItems == nItems_;
+    std::int64_t sum = 0;
+    if (reuse) {
+        for (int t = 0; t < nThreads; ++t) sum += taken_[t].n;
+        reuse = sum == nItems;
+    }
+    if (!reuse) return {nItems * thread / nThreads, nItems * (thread + 1) / nThreads};
+    std::int64_t begin = 0;
+    for (int t = 0; t < thread; ++t) begin += taken_[t].n;
+    return {begin, begin + taken_[thread].n};
 }
 
 bool AffinityScheduler::next(int thread, std::int64_t& item)

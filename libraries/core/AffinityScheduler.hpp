@@ -18,6 +18,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <utility>
 
 namespace periSlide {
 
@@ -29,6 +30,11 @@ public:
     /// nThreads in which every item was handed out, the ranges are the last round's takings in
     /// thread order; otherwise the equal split.
     void reset(std::int64_t nItems, int nThreads);
+    /// The range [begin, end) that reset(nItems, nThreads) would give thread `thread` now (the last
+    /// round's takings after a complete round with the same nItems and nThreads, else the equal
+    /// split), without changing anything: for other loops over the same items that should keep each
+    /// item on the thread that will process it (or has just processed it) here.
+    std::pair<std::int64_t, std::int64_t> plannedRange(std::int64_t nItems, int nThreads, int thread) const;
     /// The next item for thread `thread` (0 <= thread < nThreads): the next of its own range, else
     /// the last of the range with the most left; false when no item is left.
     bool next(int thread, std::int64_t& item);

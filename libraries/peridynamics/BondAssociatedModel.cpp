@@ -697,18 +697,31 @@ template <int Dim> std::size_t BondAssociatedModel<Dim>::scratchSize() const
     return particleScratchSize() + 2 * Dim * Dim * chunkStride_;
 }
 
+template <int Dim> bool BondAssociatedModel<Dim>::flatStressUpdate(bool update) const
+{
+    return Dim == 2 && update && precomputed_ && properties_.forceState == PeridynamicProperties::ForceState::variational;
+}
+
+template <int Dim>
+std::pair<std::size_t, std::size_t> BondAssociatedModel<Dim>::threadParticles(int thread, int nThreads) const
+{
+    const std::size_t n = nParticles();
+    if (!flatStressUpdate(true) || static_cast<std::int64_t>(n) < parallelThreshold) return Base::threadParticles(thread, nThreads);
+    const std::int64_t nChunks = (static_cast<std::int64_t>(n) + chunkParticles - 1) / chunkParticles;
+    const auto [c0, c1] = chunkScheduler_.plannedRange(nChunks, nThreads, thread);
+    return {std::min<std::size_t>(n, c0 * chunkParticles), std::min<std::size_t>(n, c1 * chunkParticles)};
+}
+
 template <int Dim>
 void BondAssociatedModel<Dim>::runKernel(const std::vector<Vec>& x, BondState<Dim>& state, bool update)
 {
     scratch_.prepare();
     const std::int64_t n = static_cast<std::int64_t>(nParticles());
     bool anyInverted = false;
-    const bool flatStressUpdate = Dim == 2 && update && precomputed_ &&
-                                  properties_.forceState == PeridynamicProperties::ForceState::variational;
 #pragma omp parallel reduction(|| : anyInverted) if (n >= parallelThreshold)
     {
         double* scratch = scratch_.mine(scratchSize()).data();
-        if (flatStressUpdate) {
+        if (flatStressUpdate(update)) {
             // The same chunks on the same thread from step to step, as far as the balance allows.
 #pragma omp single
             chunkScheduler_.reset((n + chunkParticles - 1) / chunkParticles, omp_get_num_threads());

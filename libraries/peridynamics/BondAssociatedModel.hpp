@@ -71,6 +71,9 @@ public:
     void updateBonds(const std::vector<Vec>& x, BondState<Dim>& state) override { runKernel(x, state, true); }
     /// The second half: the force density on particle A from the force states (any thread).
     Vec forceDensity(std::size_t A) const override;
+    /// The particles of the chunks the stress update's scheduler plans for the thread (2D
+    /// variational kernel), else the equal split.
+    std::pair<std::size_t, std::size_t> threadParticles(int thread, int nThreads) const override;
 
     /// F_xi at positions x into state.F and the force density from the current stresses, without
     /// updating them (start-up, restart).
@@ -143,6 +146,7 @@ private:
     // Computes F_xi (and with `update` the stresses) and the force states; collects the particles
     // with an inverted bond into invertedParticles_.
     void runKernel(const std::vector<Vec>& x, BondState<Dim>& state, bool update);
+    bool flatStressUpdate(bool update) const;
     std::size_t particleScratchSize() const; // doubles of bondForceStates' scratch
     std::size_t scratchSize() const;         // per thread, with planeStrainChunk's buffers
     static constexpr int chunkParticles = 32;

@@ -114,12 +114,15 @@ template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec
     // constraints, drift, and the ground contact (section 2.5): one pass over the particles.
     // (Static schedules here: each thread keeps the same particles, those whose bonds it mostly
     // updates, see AffinityScheduler, so their data stays in its core's caches.)
-#pragma omp parallel for schedule(static) if (n >= parallelThreshold)
-    for (std::int64_t i = 0; i < n; ++i) {
-        s.v[i] += 0.5 * dt * (s.a[i] - c * s.v[i]);
-        boundaryConditions.applyTo(i, s.v[i]);
-        s.x[i] += dt * s.v[i];
-        if (ground) ground->enforce(s.x[i], s.v[i]);
+#pragma omp parallel if (n >= parallelThreshold)
+    {
+        const auto [first, last] = model_.threadParticles(omp_get_thread_num(), omp_get_num_threads());
+        for (std::size_t i = first; i < last; ++i) {
+            s.v[i] += 0.5 * dt * (s.a[i] - c * s.v[i]);
+            boundaryConditions.applyTo(i, s.v[i]);
+            s.x[i] += dt * s.v[i];
+            if (ground) ground->enforce(s.x[i], s.v[i]);
+        }
     }
     // Every bond at the new positions (stress update, eq. 37-46, and force states), then failure
     // (section 2.3): bonds stretched beyond their limit and inverted particles, with the force
@@ -133,11 +136,14 @@ template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec
     }
     // Forces gathered per particle, second half kick (damping implicit in v_n+1), constraints.
     const double denominator = 1.0 + 0.5 * c * dt;
-#pragma omp parallel for schedule(static) if (n >= parallelThreshold)
-    for (std::int64_t i = 0; i < n; ++i) {
-        s.a[i] = model_.forceDensity(i) / rho_ + body;
-        s.v[i] = (s.v[i] + 0.5 * dt * s.a[i]) / denominator;
-        boundaryConditions.applyTo(i, s.v[i]);
+#pragma omp parallel if (n >= parallelThreshold)
+    {
+        const auto [first, last] = model_.threadParticles(omp_get_thread_num(), omp_get_num_threads());
+        for (std::size_t i = first; i < last; ++i) {
+            s.a[i] = model_.forceDensity(i) / rho_ + body;
+            s.v[i] = (s.v[i] + 0.5 * dt * s.a[i]) / denominator;
+            boundaryConditions.applyTo(i, s.v[i]);
+        }
     }
     ++s.step;
 }

@@ -16,6 +16,12 @@ std::unique_ptr<PeridynamicModel<Dim>> makePeridynamicModel(const ParticleCloud&
     return std::make_unique<BondAssociatedModel<Dim>>(cloud, properties, material);
 }
 
+template <int Dim> std::pair<std::size_t, std::size_t> PeridynamicModel<Dim>::threadParticles(int thread, int nThreads) const
+{
+    const std::size_t n = nParticles();
+    return {n * thread / nThreads, n * (thread + 1) / nThreads};
+}
+
 template <int Dim> const std::vector<std::size_t>& PeridynamicModel<Dim>::invertedParticles() const
 {
     static const std::vector<std::size_t> none;

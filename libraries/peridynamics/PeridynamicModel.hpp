@@ -47,6 +47,11 @@ public:
     virtual void updateBonds(const std::vector<Vec>& x, BondState<Dim>& state) = 0;
     /// The second half: the force density on particle A from the force states (any thread).
     virtual Vec forceDensity(std::size_t A) const = 0;
+    /// The particles [first, last) that thread `thread` of `nThreads` should take in the solver's own
+    /// loops over the particles (the kick, drift and gather): those whose bonds it updates in
+    /// updateBonds, as far as the model knows them in advance, so that a particle's data stays on
+    /// one core. Any split gives the same results. Default: the equal split of a static schedule.
+    virtual std::pair<std::size_t, std::size_t> threadParticles(int thread, int nThreads) const;
     /// Deformation gradients at x into state.F and the force density from the current stresses,
     /// without updating them (start-up, restart).
     virtual void forcesFromStress(const std::vector<Vec>& x, BondState<Dim>& state, std::vector<Vec>& f) = 0;

@@ -77,6 +77,35 @@ TEST(AffinityScheduler, TheSameLoopAgainStartsFromTheLastRoundsTakings)
     EXPECT_EQ(item, 8);
 }
 
+TEST(AffinityScheduler, PlannedRangeIsWhatTheNextResetGives)
+{
+    using Range = std::pair<std::int64_t, std::int64_t>;
+    AffinityScheduler s;
+    std::int64_t item = -1;
+    // Before any round: the equal split, n t / T to n (t + 1) / T.
+    EXPECT_EQ(s.plannedRange(10, 3, 0), Range(0, 3));
+    EXPECT_EQ(s.plannedRange(10, 3, 2), Range(6, 10));
+    s.reset(10, 2);
+    ASSERT_TRUE(s.next(1, item));
+    while (s.next(0, item)) {
+    } // thread 0 took 9 (0-4 and 9-6), thread 1 took 1 (5)
+    EXPECT_EQ(s.plannedRange(10, 2, 0), Range(0, 9));
+    EXPECT_EQ(s.plannedRange(10, 2, 1), Range(9, 10));
+    EXPECT_EQ(s.plannedRange(10, 2, 0), Range(0, 9)); // asking changes nothing
+    // Another item or thread count: the equal split.
+    EXPECT_EQ(s.plannedRange(12, 2, 1), Range(6, 12));
+    EXPECT_EQ(s.plannedRange(10, 3, 1), Range(3, 6));
+    // The next reset hands out exactly the planned ranges.
+    s.reset(10, 2);
+    ASSERT_TRUE(s.next(1, item));
+    EXPECT_EQ(item, 9);
+    ASSERT_TRUE(s.next(0, item));
+    EXPECT_EQ(item, 0);
+    // An unfinished round (8 items left): the equal split.
+    EXPECT_EQ(s.plannedRange(10, 2, 0), Range(0, 5));
+    EXPECT_EQ(s.plannedRange(10, 2, 1), Range(5, 10));
+}
+
 TEST(AffinityScheduler, ManyThreadsRacingForFewItemsGetEachOnce)
 {
     // No work per item and more threads than cores, few items a range: the owners' and the
