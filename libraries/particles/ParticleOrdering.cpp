@@ -44,6 +44,14 @@ std::vector<std::size_t> bandwidthReducingOrder(const std::vector<Vector3>& posi
     return order;
 }
 
+bool inBandwidthReducingOrder(const ParticleCloud& cloud)
+{
+    const std::vector<std::size_t> order = bandwidthReducingOrder(cloud.positions, cloud.nDim, cloud.dx);
+    for (std::size_t k = 0; k < order.size(); ++k)
+        if (order[k] != k) return false;
+    return true;
+}
+
 ParticleCloud reorderedCloud(const ParticleCloud& cloud, const std::vector<std::size_t>& order)
 {
     const std::size_t n = cloud.size();

@@ -29,6 +29,9 @@ namespace periSlide {
 /// (bounding box measure / number of particles)^(1/nDim).
 std::vector<std::size_t> bandwidthReducingOrder(const std::vector<Vector3>& positions, int nDim, double dx);
 
+/// Whether the cloud's particles are in bandwidthReducingOrder already (what blockParticles writes).
+bool inBandwidthReducingOrder(const ParticleCloud& cloud);
+
 /// The cloud with its particles in `order` (a permutation of 0..n-1: order[k] = old index of the new
 /// particle k): positions, volumes, material and globalId permuted, set members renumbered (and
 /// sorted). Throws Error when `order` is not a permutation of the cloud's particles.

@@ -112,6 +112,8 @@ TEST(ParticleOrdering, ReorderedCloudKeepsEachParticlesDataAndSets)
     EXPECT_EQ(r.set("left"), (std::vector<label>{0, 1, 2}));
     EXPECT_EQ(r.set("corner"), (std::vector<label>{14}));
     EXPECT_EQ(r.positions[14], Vector3(4.5, 2.5, 0));
+    EXPECT_FALSE(inBandwidthReducingOrder(c)); // row by row
+    EXPECT_TRUE(inBandwidthReducingOrder(r));
     // Not a permutation, or a set member out of range: an error.
     std::vector<std::size_t> twice = order;
     twice[1] = twice[0];

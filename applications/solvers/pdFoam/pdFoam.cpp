@@ -8,6 +8,7 @@
 #include "core/Application.hpp"
 #include "core/ArgumentParser.hpp"
 #include "core/FoamFile.hpp"
+#include "particles/ParticleOrdering.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
 
 #include <omp.h>
@@ -43,6 +44,10 @@ template <int Dim> int solve(const Case& c, const ParticleCloud& cloud)
     pdDict.checkAllKeysUsed("pdFoam");
     std::cout << "    " << model.nParticles() << " particles, " << model.nBonds() << " bonds, " << model.storageSummary() << ", "
               << omp_get_max_threads() << " OpenMP threads\n";
+    if (!inBandwidthReducingOrder(cloud))
+        std::cout << "    note: the particles are not in the order blockParticles writes (column by column along the longest "
+                     "side); renumberParticles puts them in it, with their fields: neighbours closer in memory run faster, "
+                     "on several threads most\n";
     if (control.found("boundaryConditions"))
         solver.boundaryConditions = BoundaryConditions<Dim>(control.subDict("boundaryConditions"), cloud);
     if (solver.failure) std::cout << "    " << solver.failure->describe() << "\n";

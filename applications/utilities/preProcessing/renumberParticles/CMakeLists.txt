@@ -1,0 +1,1 @@
+periSlide_add_application(renumberParticles DEPENDS peridynamics particles core)
