@@ -112,8 +112,8 @@ template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec
     const std::int64_t n = static_cast<std::int64_t>(s.x.size());
     // Half kick (the damping force -c rho v of the first half-step uses v_n), velocity
     // constraints, drift, and the ground contact (section 2.5): one pass over the particles.
-    // (Static schedules here: each thread keeps the same particles, those whose bonds it mostly
-    // updates, see AffinityScheduler, so their data stays in its core's caches.)
+    // (Each thread takes the particles whose bonds it updates, model_.threadParticles, so that
+    // their data stays in its core's caches; per-particle work, so any split gives the same bits.)
 #pragma omp parallel if (n >= parallelThreshold)
     {
         const auto [first, last] = model_.threadParticles(omp_get_thread_num(), omp_get_num_threads());
