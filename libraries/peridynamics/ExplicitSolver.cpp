@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <memory>
 #include <numbers>
@@ -15,6 +16,25 @@
 namespace periSlide {
 
 namespace {
+// FNV-1a over the bytes of the reference positions and volumes, in particle order: the restart's
+// per-particle and per-bond state belongs to these particles in this order only (a constant/particles
+// rewritten since, by blockParticles or renumberParticles, has the same counts but other particles
+// at the same indices).
+template <int Dim>
+std::string referenceFingerprint(const std::vector<Eigen::Matrix<double, Dim, 1>>& X, const std::vector<double>& volume)
+{
+    std::uint64_t hash = 14695981039346656037ull;
+    auto add = [&](const void* data, std::size_t bytes) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (std::size_t k = 0; k < bytes; ++k) hash = (hash ^ p[k]) * 1099511628211ull;
+    };
+    for (const auto& x : X) add(x.data(), Dim * sizeof(double));
+    add(volume.data(), volume.size() * sizeof(double));
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+    return text;
+}
+
 template <int Dim> std::vector<Vector3> toVector3(const std::vector<Eigen::Matrix<double, Dim, 1>>& v)
 {
     std::vector<Vector3> out(v.size(), Vector3::Zero());
@@ -347,6 +367,7 @@ template <int Dim> void ExplicitSolver<Dim>::writeRestart(const std::filesystem:
     info.setValue("nBonds", static_cast<std::int64_t>(model_.nBonds()));
     info.setValue("model", material_->type());
     info.setValue("nInternalVariables", s.bonds.nInternal);
+    info.setValue("referenceFingerprint", referenceFingerprint<Dim>(model_.referencePositions(), model_.volumes()));
     info.setValue("step", s.step);
     info.setValue("stage", s.stage);
     writeDictionaryFile(dir / "restartProperties", info, {"dictionary", "restartProperties", "restart"});
@@ -366,6 +387,15 @@ template <int Dim> void ExplicitSolver<Dim>::readRestart(const std::filesystem::
     expect("nInternalVariables", state_.bonds.nInternal);
     if (info.get<std::string>("model") != material_->type())
         throw InputError(info.entry("model").where, "restart state was written with model " + info.get<std::string>("model"));
+    if (!info.found("referenceFingerprint"))
+        throw IOError((dir / "restartProperties").string(),
+                      "no referenceFingerprint: written by an earlier PeriSlide, for particles perhaps in another order "
+                      "(blockParticles writes them column by column since 2026-12-14); start again from t = 0 (Allclean)");
+    if (info.get<std::string>("referenceFingerprint") != referenceFingerprint<Dim>(model_.referencePositions(), model_.volumes()))
+        throw InputError(info.entry("referenceFingerprint").where,
+                         "restart state was written for other reference particles (other positions, volumes or order: "
+                         "constant/particles rewritten since, e.g. by blockParticles or renumberParticles); start again "
+                         "from t = 0 (Allclean)");
     info.markUsed("step");
     info.markUsed("stage");
     auto& s = state_;

@@ -10,7 +10,9 @@
 #include "constitutive/LinearElastic.hpp"
 #include "core/Error.hpp"
 #include "core/Field.hpp"
+#include "core/AtomicFile.hpp"
 #include "core/FoamFile.hpp"
+#include "particles/ParticleOrdering.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
 
 #include <gtest/gtest.h>
@@ -261,6 +263,43 @@ TEST(Solver, ARestartWithAnOutOfPlaneShearOrAnotherBondCountIsRefused)
         stress.resize(n);
         const std::string message = refusal(stress);
         EXPECT_NE(message.find("restart state has " + std::to_string(n) + " bonds"), std::string::npos) << message;
+    }
+}
+
+TEST(Solver, ARestartForOtherReferenceParticlesIsRefused)
+{
+    // The same particles in another order (what blockParticles writes since it orders them column
+    // by column, or renumberParticles does) have the same particle and bond counts; their restart
+    // state would give each particle another's positions and bonds. Refused, as is a restart without
+    // the fingerprint (written before it existed).
+    test::TemporaryDirectory dir;
+    ParticleCloud cloud;
+    auto writer = shakenSlope(cloud);
+    writer->initialiseAccelerations(Eigen::Vector2d(0, -9.81));
+    const auto restart = dir.path() / "restart";
+    writer->writeRestart(restart, 0.0);
+    const ParticleCloud reordered = reorderedCloud(cloud, bandwidthReducingOrder(cloud.positions, 2, cloud.dx));
+    ASSERT_NE(reordered.positions, cloud.positions);
+    auto reader = makeSolver(reordered, Eigen::Vector2d(0, -9.81));
+    try {
+        reader->readRestart(restart);
+        ADD_FAILURE() << "a restart of the particles in another order was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("written for other reference particles"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("restartProperties"), std::string::npos) << e.what();
+    }
+    // The same cloud reads it back; without the key it is refused.
+    EXPECT_NO_THROW(shakenSlope(cloud)->readRestart(restart));
+    std::string properties = readFileToString(restart / "restartProperties");
+    const auto at = properties.find("referenceFingerprint");
+    ASSERT_NE(at, std::string::npos);
+    properties.erase(at, properties.find('\n', at) - at);
+    writeFileAtomically(restart / "restartProperties", [&](std::ostream& os) { os << properties; });
+    try {
+        shakenSlope(cloud)->readRestart(restart);
+        ADD_FAILURE() << "a restart without referenceFingerprint was accepted";
+    } catch (const IOError& e) {
+        EXPECT_NE(std::string(e.what()).find("no referenceFingerprint"), std::string::npos) << e.what();
     }
 }
 
