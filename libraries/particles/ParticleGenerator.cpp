@@ -118,15 +118,9 @@ ParticleCloud generateParticles(const Dictionary& dict, GenerationSummary* summa
     // In memory column by column along the longest side (ParticleOrdering: neighbours close in
     // index, a short cut between the threads' ranges); the regions' order of precedence is kept.
     {
-        const std::vector<std::size_t> order = bandwidthReducingOrder(cloud.positions, lattice.nDim, lattice.dx);
-        std::vector<Vector3> positions(order.size());
-        std::vector<std::size_t> owner(order.size());
-        for (std::size_t k = 0; k < order.size(); ++k) {
-            positions[k] = cloud.positions[order[k]];
-            owner[k] = ownerRegion[order[k]];
-        }
-        cloud.positions = std::move(positions);
-        ownerRegion = std::move(owner);
+        const std::vector<std::size_t> order = bandwidthReducingOrder(cloud);
+        cloud.positions = permuted(cloud.positions, order);
+        ownerRegion = permuted(ownerRegion, order);
     }
 
     // Volumes: each region's measure shared by its particles (eq. the paper's V^B), so that the

@@ -9,7 +9,7 @@
 
 namespace periSlide {
 
-std::vector<std::size_t> bandwidthReducingOrder(const std::vector<Vector3>& positions, int nDim, double dx)
+std::vector<std::size_t> bandwidthReducingOrder(const std::vector<Vector3>& positions, int nDim, double dx, bool hexagonal)
 {
     const std::size_t n = positions.size();
     std::vector<std::size_t> order(n);
@@ -26,13 +26,17 @@ std::vector<std::size_t> bandwidthReducingOrder(const std::vector<Vector3>& posi
     std::stable_sort(axes.begin(), axes.begin() + nDim, [&](int a, int b) { return extent[a] > extent[b]; });
     if (!(dx > 0)) {
         double measure = 1;
-        for (int d = 0; d < nDim; ++d) measure *= std::max(extent[d], 1e-300);
+        for (int d = 0; d < nDim; ++d) measure *= extent[d];
         dx = std::pow(measure / static_cast<double>(n), 1.0 / nDim);
+        // A cloud flat along an axis (zero measure): the longest side shared out instead.
+        if (!(dx > 0) || !std::isfinite(dx)) dx = extent[axes[0]] / static_cast<double>(n);
+        if (!(dx > 0)) return order; // all particles at one point
     }
-    // Slab index along the longest axis; a lattice column sits a quarter of dx inside its slab.
+    // Slab index along the longest axis; a lattice column sits a quarter of a spacing inside its slab.
     const int slabAxis = axes[0];
+    const double width = hexagonal && slabAxis == 1 ? dx * std::sqrt(3.0) / 2.0 : dx;
     std::vector<double> slab(n);
-    for (std::size_t i = 0; i < n; ++i) slab[i] = std::floor((positions[i][slabAxis] - lo[slabAxis]) / dx + 0.25);
+    for (std::size_t i = 0; i < n; ++i) slab[i] = std::floor((positions[i][slabAxis] - lo[slabAxis]) / width + 0.25);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
         if (slab[a] != slab[b]) return slab[a] < slab[b];
         for (int k = 1; k < nDim; ++k) {
@@ -44,9 +48,14 @@ std::vector<std::size_t> bandwidthReducingOrder(const std::vector<Vector3>& posi
     return order;
 }
 
+std::vector<std::size_t> bandwidthReducingOrder(const ParticleCloud& cloud)
+{
+    return bandwidthReducingOrder(cloud.positions, cloud.nDim, cloud.dx, cloud.lattice == "hexagonal");
+}
+
 bool inBandwidthReducingOrder(const ParticleCloud& cloud)
 {
-    const std::vector<std::size_t> order = bandwidthReducingOrder(cloud.positions, cloud.nDim, cloud.dx);
+    const std::vector<std::size_t> order = bandwidthReducingOrder(cloud);
     for (std::size_t k = 0; k < order.size(); ++k)
         if (order[k] != k) return false;
     return true;
@@ -62,14 +71,16 @@ ParticleCloud reorderedCloud(const ParticleCloud& cloud, const std::vector<std::
         newIndex[order[k]] = static_cast<label>(k);
     }
     ParticleCloud out = cloud;
-    auto permute = [&](auto& target, const auto& source) {
-        if (source.size() != n) return;
-        for (std::size_t k = 0; k < n; ++k) target[k] = source[order[k]];
+    auto permute = [&](auto& values, const char* name) {
+        if (values.empty()) return;
+        if (values.size() != n)
+            throw Error("reorderedCloud: " + std::to_string(values.size()) + " " + name + " for " + std::to_string(n) + " particles");
+        values = permuted(values, order);
     };
-    permute(out.positions, cloud.positions);
-    permute(out.volumes, cloud.volumes);
-    permute(out.material, cloud.material);
-    permute(out.globalId, cloud.globalId);
+    permute(out.volumes, "volumes");
+    permute(out.material, "material tags");
+    permute(out.globalId, "globalIds");
+    out.positions = permuted(cloud.positions, order);
     for (auto& [name, members] : out.sets) {
         for (label& m : members) {
             if (m < 0 || static_cast<std::size_t>(m) >= n)

@@ -9,24 +9,18 @@
 
 #include "core/Error.hpp"
 
+#include "IndexBandwidth.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <numeric>
 
 using namespace periSlide;
+using periSlide::test::bandwidthByBruteForce;
 
 namespace {
 
-// Brute force over all pairs: the largest |i - j| of two particles at most `horizon` apart.
-std::size_t bandwidthByBruteForce(const std::vector<Vector3>& p, double horizon)
-{
-    std::size_t widest = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        for (std::size_t j = i + 1; j < p.size(); ++j)
-            if ((p[i] - p[j]).norm() <= horizon * (1 + 1e-9)) widest = std::max(widest, j - i);
-    return widest;
-}
 
 std::vector<Vector3> inOrder(const std::vector<Vector3>& p, const std::vector<std::size_t>& order)
 {
@@ -63,7 +57,8 @@ TEST(ParticleOrdering, ARowByRowLatticeComesOutColumnByColumnAlongItsLongSide)
 
 TEST(ParticleOrdering, ThreeDimensionalBlockAndHexagonalLattice)
 {
-    // 12 x 4 x 6 block, z fastest in the given order: slabs along x, then y, then z within.
+    // 12 x 4 x 6 block given x fastest: slabs along x (the longest side), within a slab by z (the
+    // second longest), then y.
     std::vector<Vector3> block;
     for (int k = 0; k < 6; ++k)
         for (int j = 0; j < 4; ++j)
@@ -72,8 +67,8 @@ TEST(ParticleOrdering, ThreeDimensionalBlockAndHexagonalLattice)
     for (int i = 0; i < 12; ++i)
         for (int k = 0; k < 6; ++k)
             for (int j = 0; j < 4; ++j) EXPECT_EQ(order[(i * 6 + k) * 4 + j], static_cast<std::size_t>((k * 4 + j) * 12 + i));
-    // Hexagonal: odd rows shifted by dx/2; the order must not interleave points of far slabs, so
-    // the bandwidth stays that of the columns (4 half-columns of 8 rows each side within 2 dx).
+    // Hexagonal, wide: odd rows shifted by dx/2; a slab holds a column and the half-shifted one
+    // beside it (8 points), and a neighbour within 2 dx lies at most three slabs on.
     std::vector<Vector3> hex;
     const double h = std::sqrt(3.0) / 2;
     for (int j = 0; j < 8; ++j)
@@ -82,6 +77,17 @@ TEST(ParticleOrdering, ThreeDimensionalBlockAndHexagonalLattice)
     const std::size_t after = bandwidthByBruteForce(inOrder(hex, bandwidthReducingOrder(hex, 2, 1.0)), 2.0);
     EXPECT_EQ(before, 2u * 30u + 1u); // two rows up and half a spacing along
     EXPECT_LE(after, 3u * 8u);        // at most three slabs of 8 points on
+    // Hexagonal, tall (8 points a row, 30 rows dx sqrt(3)/2 apart): slabs along y one row each, so
+    // the row-by-row order is kept; slabs as wide as dx would put two rows into some of them and
+    // interleave their points.
+    std::vector<Vector3> tall;
+    for (int j = 0; j < 30; ++j)
+        for (int i = 0; i < 8; ++i) tall.emplace_back(i + 0.5 + 0.5 * (j % 2), (j + 0.5) * h, 0);
+    std::vector<std::size_t> identity(tall.size());
+    std::iota(identity.begin(), identity.end(), std::size_t{0});
+    EXPECT_EQ(bandwidthReducingOrder(tall, 2, 1.0, true), identity);
+    EXPECT_GT(bandwidthByBruteForce(inOrder(tall, bandwidthReducingOrder(tall, 2, 1.0, false)), 2.0),
+              bandwidthByBruteForce(tall, 2.0));
 }
 
 TEST(ParticleOrdering, ReorderedCloudKeepsEachParticlesDataAndSets)
@@ -97,7 +103,7 @@ TEST(ParticleOrdering, ReorderedCloudKeepsEachParticlesDataAndSets)
             c.globalId.push_back(100 + static_cast<label>(c.globalId.size()));
         }
     c.sets["left"] = {0, 5, 10};  // x = 0.5
-    c.sets["corner"] = {14};      // (4.5, 2.5)
+    c.sets["corner"] = {4};       // (4.5, 0.5)
     const auto order = bandwidthReducingOrder(c.positions, 2, 1.0);
     const ParticleCloud r = reorderedCloud(c, order);
     ASSERT_EQ(r.size(), c.size());
@@ -110,8 +116,8 @@ TEST(ParticleOrdering, ReorderedCloudKeepsEachParticlesDataAndSets)
     }
     // The sets hold the same positions, in ascending index order: the first column is now 0, 1, 2.
     EXPECT_EQ(r.set("left"), (std::vector<label>{0, 1, 2}));
-    EXPECT_EQ(r.set("corner"), (std::vector<label>{14}));
-    EXPECT_EQ(r.positions[14], Vector3(4.5, 2.5, 0));
+    EXPECT_EQ(r.set("corner"), (std::vector<label>{12})); // column 4, first of 3
+    EXPECT_EQ(r.positions[12], Vector3(4.5, 0.5, 0));
     EXPECT_FALSE(inBandwidthReducingOrder(c)); // row by row
     EXPECT_TRUE(inBandwidthReducingOrder(r));
     // Not a permutation, or a set member out of range: an error.
@@ -120,6 +126,9 @@ TEST(ParticleOrdering, ReorderedCloudKeepsEachParticlesDataAndSets)
     EXPECT_THROW(reorderedCloud(c, twice), Error);
     EXPECT_THROW(reorderedCloud(c, std::vector<std::size_t>(order.begin(), order.end() - 1)), Error);
     c.sets["bad"] = {15};
+    EXPECT_THROW(reorderedCloud(c, order), Error);
+    c.sets.erase("bad");
+    c.volumes.pop_back(); // an array of another size
     EXPECT_THROW(reorderedCloud(c, order), Error);
 }
 

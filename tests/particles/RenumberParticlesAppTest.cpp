@@ -1,13 +1,16 @@
 // The renumberParticles application on a case written row by row (writeParticleCloud, not
 // blockParticles): every particle keeps its data, field values and set membership, found by its
 // position; the order it writes has the bandwidth of the columns (brute force over all pairs);
-// a case already in order, one with results, and a field of the wrong size.
+// a case already in order, runs stopped half-way, a case with results, a folder in 0/ and a field
+// of the wrong size.
 
 #include "TemporaryDirectory.hpp"
 
 #include "core/AtomicFile.hpp"
 #include "core/Case.hpp"
 #include "particles/ParticleCloud.hpp"
+
+#include "IndexBandwidth.hpp"
 
 #include <gtest/gtest.h>
 
@@ -57,14 +60,6 @@ struct RowByRowCase {
     ParticleCloud cloud() const { return readParticleCloud(Case(dir.path())); }
 };
 
-std::size_t bandwidthByBruteForce(const std::vector<Vector3>& p, double horizon)
-{
-    std::size_t widest = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        for (std::size_t j = i + 1; j < p.size(); ++j)
-            if ((p[i] - p[j]).norm() <= horizon * (1 + 1e-9)) widest = std::max(widest, j - i);
-    return widest;
-}
 
 } // namespace
 
@@ -104,6 +99,43 @@ TEST(RenumberParticles, EveryParticleKeepsItsDataFieldsAndSets)
     EXPECT_EQ(fs::last_write_time(c.dir.path() / "0" / "cohesion"), stamp);
 }
 
+TEST(RenumberParticles, ARunStoppedWhileRenamingIsFinishedAndOneStoppedWhileStagingIsUndone)
+{
+    // What a complete run writes, for comparison.
+    const RowByRowCase reference;
+    ASSERT_EQ(reference.run(), 0) << reference.log();
+    auto filesOf = [](const fs::path& root) {
+        std::map<std::string, std::string> out;
+        for (const auto& e : fs::recursive_directory_iterator(root))
+            if (e.is_regular_file() && e.path().filename() != "log") out[fs::relative(e.path(), root).string()] = readFileToString(e.path());
+        return out;
+    };
+    const auto expected = filesOf(reference.dir.path());
+
+    // Stopped while renaming: everything staged (with `complete`), 0/cohesion already moved.
+    const RowByRowCase stopped;
+    const fs::path staging = stopped.dir.path() / ".renumberParticles";
+    for (const auto& [relative, text] : expected)
+        if (relative.rfind("constant/particles", 0) == 0 || relative.rfind("0/", 0) == 0) {
+            const fs::path to = (relative == "0/cohesion" ? stopped.dir.path() : staging) / relative;
+            fs::create_directories(to.parent_path());
+            writeFileAtomically(to, [&](std::ostream& os) { os << text; });
+        }
+    writeFileAtomically(staging / "complete", [](std::ostream& os) { os << "staged\n"; });
+    ASSERT_EQ(stopped.run(), 0) << stopped.log();
+    EXPECT_NE(stopped.log().find("Finishing the renumbering"), std::string::npos) << stopped.log();
+    EXPECT_FALSE(fs::exists(staging));
+    EXPECT_EQ(filesOf(stopped.dir.path()), expected); // not renumbered twice
+
+    // Stopped while staging (no `complete`): the staging is dropped, the case renumbered once.
+    const RowByRowCase early;
+    fs::create_directories(early.dir.path() / ".renumberParticles" / "0");
+    writeFileAtomically(early.dir.path() / ".renumberParticles" / "0" / "cohesion", [](std::ostream& os) { os << "half"; });
+    ASSERT_EQ(early.run(), 0) << early.log();
+    EXPECT_FALSE(fs::exists(early.dir.path() / ".renumberParticles"));
+    EXPECT_EQ(filesOf(early.dir.path()), expected);
+}
+
 TEST(RenumberParticles, RefusesACaseWithResultsOrAFieldOfAnotherSize)
 {
     {
@@ -113,6 +145,14 @@ TEST(RenumberParticles, RefusesACaseWithResultsOrAFieldOfAnotherSize)
         EXPECT_NE(c.run(), 0);
         EXPECT_NE(c.log().find("0.5"), std::string::npos) << c.log();
         EXPECT_NE(c.log().find("before running pdFoam"), std::string::npos) << c.log();
+        EXPECT_EQ(readFileToString(c.dir.path() / "constant/particles/positions"), before);
+    }
+    {
+        const RowByRowCase c;
+        const std::string before = readFileToString(c.dir.path() / "constant/particles/positions");
+        fs::create_directories(c.dir.path() / "0" / "restart");
+        EXPECT_NE(c.run(), 0);
+        EXPECT_NE(c.log().find("restart: is not a per-particle field"), std::string::npos) << c.log();
         EXPECT_EQ(readFileToString(c.dir.path() / "constant/particles/positions"), before);
     }
     {

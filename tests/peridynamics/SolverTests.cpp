@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 using namespace periSlide;
 
@@ -224,6 +225,32 @@ TEST(Solver, OneAndTwoThreadsGiveTheSameBits)
     two->run(test::geostaticThenShaking(120 * dt), dt, nullptr, log);
     omp_set_num_threads(saved);
     test::expectSameBits(one->state(), two->state());
+}
+
+TEST(Solver, TheThreadsParticleRangesJoinUpToAllParticles)
+{
+    // The solver's own loops take threadParticles(t, T) for t < T: whatever split the kernel's
+    // scheduler replays (1200 particles: 37.5 chunks of 32), the ranges must join up to [0, n).
+    ParticleCloud cloud;
+    auto solver = shakenSlope(cloud);
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(2);
+    solver->initialiseAccelerations(Eigen::Vector2d(0, -9.81));
+    const double dt = 0.5 * solver->stableTimeStep();
+    std::ostringstream log;
+    solver->run(test::geostaticThenShaking(20 * dt), dt, nullptr, log);
+    omp_set_num_threads(saved);
+    const std::size_t n = cloud.size();
+    for (const int threads : {1, 2, 3}) {
+        std::size_t next = 0;
+        for (int t = 0; t < threads; ++t) {
+            const auto [first, last] = solver->model().threadParticles(t, threads);
+            EXPECT_EQ(first, next) << "thread " << t << " of " << threads;
+            EXPECT_LE(first, last);
+            next = last;
+        }
+        EXPECT_EQ(next, n) << threads << " threads";
+    }
 }
 
 TEST(Solver, ARestartWithAnOutOfPlaneShearOrAnotherBondCountIsRefused)

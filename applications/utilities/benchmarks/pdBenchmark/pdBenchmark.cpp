@@ -43,7 +43,7 @@ ParticleCloud finishedCloud(ParticleCloud c)
     c.material.assign(c.size(), 0);
     c.globalId.resize(c.size());
     for (std::size_t i = 0; i < c.size(); ++i) c.globalId[i] = static_cast<label>(i);
-    return reorderedCloud(c, bandwidthReducingOrder(c.positions, c.nDim, c.dx));
+    return reorderedCloud(c, bandwidthReducingOrder(c));
 }
 
 ParticleCloud slopeCloud()
