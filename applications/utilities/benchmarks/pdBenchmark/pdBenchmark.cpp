@@ -19,7 +19,7 @@
 #include "core/Application.hpp"
 #include "core/ArgumentParser.hpp"
 #include "core/Dictionary.hpp"
-#include "particles/ParticleOrdering.hpp"
+#include "particles/ParticleGenerator.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
 
 #include <omp.h>
@@ -36,44 +36,21 @@ using namespace periSlide;
 
 namespace {
 
-// One material, ids in order, and the particles in the order blockParticles gives them
-// (particles/ParticleOrdering), so that the benchmark measures what the tutorial runs.
-ParticleCloud finishedCloud(ParticleCloud c)
+// The clouds as blockParticles generates them (volumes, order), so that the benchmark measures
+// what the tutorial runs.
+ParticleCloud generated(const std::string& blockParticlesDict)
 {
-    c.material.assign(c.size(), 0);
-    c.globalId.resize(c.size());
-    for (std::size_t i = 0; i < c.size(); ++i) c.globalId[i] = static_cast<label>(i);
-    return reorderedCloud(c, bandwidthReducingOrder(c));
+    return generateParticles(Dictionary::parse(blockParticlesDict, "pdBenchmark's blockParticlesDict"));
 }
 
-ParticleCloud slopeCloud()
-{
-    // Cell centres inside the polygon (0 0) (60 0) (40 10) (0 10) of the tutorial.
-    ParticleCloud c;
-    c.nDim = 2;
-    c.dx = 0.49;
-    for (int j = 0; (j + 0.5) * c.dx < 10; ++j)
-        for (int i = 0; (i + 0.5) * c.dx < 60; ++i) {
-            const double x = (i + 0.5) * c.dx, y = (j + 0.5) * c.dx;
-            if (x > 40 && y > 10 * (60 - x) / 20) continue;
-            c.positions.emplace_back(x, y, 0);
-            c.volumes.push_back(c.dx * c.dx);
-        }
-    return finishedCloud(std::move(c));
-}
+// The seismic slope of the tutorial (tutorials/landslide/seismicSlope/system/blockParticlesDict).
+ParticleCloud slopeCloud() { return generated("dx 0.49; regions { soil { type polygon; vertices ((0 0) (60 0) (40 10) (0 10)); } }"); }
 
+// A cube of n^3 particles, dx = 0.1.
 ParticleCloud blockCloud(int n)
 {
-    ParticleCloud c;
-    c.nDim = 3;
-    c.dx = 0.1;
-    for (int k = 0; k < n; ++k)
-        for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i) {
-                c.positions.emplace_back((i + 0.5) * c.dx, (j + 0.5) * c.dx, (k + 0.5) * c.dx);
-                c.volumes.push_back(c.dx * c.dx * c.dx);
-            }
-    return finishedCloud(std::move(c));
+    const std::string side = std::to_string(0.1 * n);
+    return generated("dx 0.1; regions { block { type box; min (0 0 0); max (" + side + " " + side + " " + side + "); } }");
 }
 
 std::vector<int> threadCounts = {1, 2};
