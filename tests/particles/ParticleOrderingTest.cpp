@@ -19,18 +19,6 @@
 using namespace periSlide;
 using periSlide::test::bandwidthByBruteForce;
 
-namespace {
-
-
-std::vector<Vector3> inOrder(const std::vector<Vector3>& p, const std::vector<std::size_t>& order)
-{
-    std::vector<Vector3> out;
-    for (std::size_t k : order) out.push_back(p[k]);
-    return out;
-}
-
-} // namespace
-
 TEST(ParticleOrdering, ARowByRowLatticeComesOutColumnByColumnAlongItsLongSide)
 {
     // 40 x 10 points, dx = 0.5, given row by row (x fastest).
@@ -46,11 +34,11 @@ TEST(ParticleOrdering, ARowByRowLatticeComesOutColumnByColumnAlongItsLongSide)
         for (int j = 0; j < ny; ++j) EXPECT_EQ(order[i * ny + j], static_cast<std::size_t>(j * nx + i)) << i << ' ' << j;
     // With horizon 3 dx: a neighbour 3 columns away is 3 ny indices away, 3 rows away 3 nx.
     EXPECT_EQ(bandwidthByBruteForce(rows, 3 * dx), static_cast<std::size_t>(3 * nx));
-    EXPECT_EQ(bandwidthByBruteForce(inOrder(rows, order), 3 * dx), static_cast<std::size_t>(3 * ny));
+    EXPECT_EQ(bandwidthByBruteForce(permuted(rows, order), 3 * dx), static_cast<std::size_t>(3 * ny));
     // Tall instead of wide: slabs along y, x within a slab.
     std::vector<Vector3> tall;
     for (const Vector3& p : rows) tall.emplace_back(p.y(), p.x(), 0);
-    EXPECT_EQ(bandwidthByBruteForce(inOrder(tall, bandwidthReducingOrder(tall, 2, dx)), 3 * dx), static_cast<std::size_t>(3 * ny));
+    EXPECT_EQ(bandwidthByBruteForce(permuted(tall, bandwidthReducingOrder(tall, 2, dx)), 3 * dx), static_cast<std::size_t>(3 * ny));
     // Without dx (0: the mean spacing from the bounding box) the same order.
     EXPECT_EQ(bandwidthReducingOrder(rows, 2, 0.0), order);
 }
@@ -74,7 +62,7 @@ TEST(ParticleOrdering, ThreeDimensionalBlockAndHexagonalLattice)
     for (int j = 0; j < 8; ++j)
         for (int i = 0; i < 30; ++i) hex.emplace_back(i + 0.5 + 0.5 * (j % 2), (j + 0.5) * h, 0);
     const std::size_t before = bandwidthByBruteForce(hex, 2.0);
-    const std::size_t after = bandwidthByBruteForce(inOrder(hex, bandwidthReducingOrder(hex, 2, 1.0)), 2.0);
+    const std::size_t after = bandwidthByBruteForce(permuted(hex, bandwidthReducingOrder(hex, 2, 1.0)), 2.0);
     EXPECT_EQ(before, 2u * 30u + 1u); // two rows up and half a spacing along
     EXPECT_LE(after, 3u * 8u);        // at most three slabs of 8 points on
     // Hexagonal, tall (8 points a row, 30 rows dx sqrt(3)/2 apart): slabs along y one row each, so
@@ -86,7 +74,7 @@ TEST(ParticleOrdering, ThreeDimensionalBlockAndHexagonalLattice)
     std::vector<std::size_t> identity(tall.size());
     std::iota(identity.begin(), identity.end(), std::size_t{0});
     EXPECT_EQ(bandwidthReducingOrder(tall, 2, 1.0, true), identity);
-    EXPECT_GT(bandwidthByBruteForce(inOrder(tall, bandwidthReducingOrder(tall, 2, 1.0, false)), 2.0),
+    EXPECT_GT(bandwidthByBruteForce(permuted(tall, bandwidthReducingOrder(tall, 2, 1.0, false)), 2.0),
               bandwidthByBruteForce(tall, 2.0));
 }
 
@@ -151,7 +139,7 @@ TEST(ParticleOrdering, BlockParticlesWritesTheSlopeColumnByColumn)
         const Vector3 &p = cloud.positions[a], &q = cloud.positions[b];
         return p.y() != q.y() ? p.y() < q.y() : p.x() < q.x();
     });
-    EXPECT_GE(bandwidthByBruteForce(inOrder(cloud.positions, byRows), 3 * dx), 300u);
+    EXPECT_GE(bandwidthByBruteForce(permuted(cloud.positions, byRows), 3 * dx), 300u);
     // Ids in the written order; the x coordinate never decreases by more than the slab width.
     for (std::size_t i = 0; i < cloud.size(); ++i) EXPECT_EQ(cloud.globalId[i], static_cast<label>(i));
     for (std::size_t i = 1; i < cloud.size(); ++i) EXPECT_GE(cloud.positions[i].x(), cloud.positions[i - 1].x() - 1e-12);
