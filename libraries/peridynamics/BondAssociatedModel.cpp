@@ -707,8 +707,7 @@ std::pair<std::size_t, std::size_t> BondAssociatedModel<Dim>::threadParticles(in
 {
     const std::size_t n = nParticles();
     if (!flatStressUpdate(true) || static_cast<std::int64_t>(n) < parallelThreshold) return Base::threadParticles(thread, nThreads);
-    const std::int64_t nChunks = (static_cast<std::int64_t>(n) + chunkParticles - 1) / chunkParticles;
-    const auto [c0, c1] = chunkScheduler_.plannedRange(nChunks, nThreads, thread);
+    const auto [c0, c1] = chunkScheduler_.plannedRange(nChunks(), nThreads, thread);
     return {std::min<std::size_t>(n, c0 * chunkParticles), std::min<std::size_t>(n, c1 * chunkParticles)};
 }
 
@@ -724,7 +723,7 @@ void BondAssociatedModel<Dim>::runKernel(const std::vector<Vec>& x, BondState<Di
         if (flatStressUpdate(update)) {
             // The same chunks on the same thread from step to step, as far as the balance allows.
 #pragma omp single
-            chunkScheduler_.reset((n + chunkParticles - 1) / chunkParticles, omp_get_num_threads());
+            chunkScheduler_.reset(nChunks(), omp_get_num_threads());
             const int thread = omp_get_thread_num();
             for (std::int64_t c = 0; chunkScheduler_.next(thread, c);) {
                 const std::size_t A0 = c * chunkParticles, A1 = std::min<std::size_t>(n, A0 + chunkParticles);

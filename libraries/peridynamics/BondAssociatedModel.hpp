@@ -147,6 +147,7 @@ private:
     // with an inverted bond into invertedParticles_.
     void runKernel(const std::vector<Vec>& x, BondState<Dim>& state, bool update);
     bool flatStressUpdate(bool update) const;
+    std::int64_t nChunks() const { return (static_cast<std::int64_t>(nParticles()) + chunkParticles - 1) / chunkParticles; }
     std::size_t particleScratchSize() const; // doubles of bondForceStates' scratch
     std::size_t scratchSize() const;         // per thread, with planeStrainChunk's buffers
     static constexpr int chunkParticles = 32;

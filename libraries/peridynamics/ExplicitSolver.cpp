@@ -35,6 +35,18 @@ std::string referenceFingerprint(const std::vector<Eigen::Matrix<double, Dim, 1>
     return text;
 }
 
+// body(i) for every particle, each thread over the particles model.threadParticles gives it (those
+// whose bonds it updates), so that their data stays in its core's caches; per-particle work, so any
+// split gives the same bits.
+template <int Dim, class Body> void forEachParticleOnItsThread(const PeridynamicModel<Dim>& model, Body&& body)
+{
+#pragma omp parallel if (static_cast<std::int64_t>(model.nParticles()) >= parallelThreshold)
+    {
+        const auto [first, last] = model.threadParticles(omp_get_thread_num(), omp_get_num_threads());
+        for (std::size_t i = first; i < last; ++i) body(i);
+    }
+}
+
 template <int Dim> std::vector<Vector3> toVector3(const std::vector<Eigen::Matrix<double, Dim, 1>>& v)
 {
     std::vector<Vector3> out(v.size(), Vector3::Zero());
@@ -65,6 +77,7 @@ ExplicitSolver<Dim>::ExplicitSolver(const ParticleCloud& cloud, const Peridynami
     state_.a.assign(state_.x.size(), Vec::Zero());
     state_.bonds = model_.initialState();
     force_.assign(state_.x.size(), Vec::Zero());
+    referenceFingerprint_ = referenceFingerprint<Dim>(model_.referencePositions(), model_.volumes());
 }
 
 template <int Dim> void ExplicitSolver<Dim>::applyParticleFields(const ParticleFields& fields)
@@ -129,21 +142,14 @@ template <int Dim> void ExplicitSolver<Dim>::initialiseAccelerations(const Vec& 
 template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec& body)
 {
     auto& s = state_;
-    const std::int64_t n = static_cast<std::int64_t>(s.x.size());
     // Half kick (the damping force -c rho v of the first half-step uses v_n), velocity
     // constraints, drift, and the ground contact (section 2.5): one pass over the particles.
-    // (Each thread takes the particles whose bonds it updates, model_.threadParticles, so that
-    // their data stays in its core's caches; per-particle work, so any split gives the same bits.)
-#pragma omp parallel if (n >= parallelThreshold)
-    {
-        const auto [first, last] = model_.threadParticles(omp_get_thread_num(), omp_get_num_threads());
-        for (std::size_t i = first; i < last; ++i) {
-            s.v[i] += 0.5 * dt * (s.a[i] - c * s.v[i]);
-            boundaryConditions.applyTo(i, s.v[i]);
-            s.x[i] += dt * s.v[i];
-            if (ground) ground->enforce(s.x[i], s.v[i]);
-        }
-    }
+    forEachParticleOnItsThread(model_, [&](std::size_t i) {
+        s.v[i] += 0.5 * dt * (s.a[i] - c * s.v[i]);
+        boundaryConditions.applyTo(i, s.v[i]);
+        s.x[i] += dt * s.v[i];
+        if (ground) ground->enforce(s.x[i], s.v[i]);
+    });
     // Every bond at the new positions (stress update, eq. 37-46, and force states), then failure
     // (section 2.3): bonds stretched beyond their limit and inverted particles, with the force
     // states of every particle that lost bonds recomputed.
@@ -156,15 +162,11 @@ template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec
     }
     // Forces gathered per particle, second half kick (damping implicit in v_n+1), constraints.
     const double denominator = 1.0 + 0.5 * c * dt;
-#pragma omp parallel if (n >= parallelThreshold)
-    {
-        const auto [first, last] = model_.threadParticles(omp_get_thread_num(), omp_get_num_threads());
-        for (std::size_t i = first; i < last; ++i) {
-            s.a[i] = model_.forceDensity(i) / rho_ + body;
-            s.v[i] = (s.v[i] + 0.5 * dt * s.a[i]) / denominator;
-            boundaryConditions.applyTo(i, s.v[i]);
-        }
-    }
+    forEachParticleOnItsThread(model_, [&](std::size_t i) {
+        s.a[i] = model_.forceDensity(i) / rho_ + body;
+        s.v[i] = (s.v[i] + 0.5 * dt * s.a[i]) / denominator;
+        boundaryConditions.applyTo(i, s.v[i]);
+    });
     ++s.step;
 }
 
@@ -367,7 +369,7 @@ template <int Dim> void ExplicitSolver<Dim>::writeRestart(const std::filesystem:
     info.setValue("nBonds", static_cast<std::int64_t>(model_.nBonds()));
     info.setValue("model", material_->type());
     info.setValue("nInternalVariables", s.bonds.nInternal);
-    info.setValue("referenceFingerprint", referenceFingerprint<Dim>(model_.referencePositions(), model_.volumes()));
+    info.setValue("referenceFingerprint", referenceFingerprint_);
     info.setValue("step", s.step);
     info.setValue("stage", s.stage);
     writeDictionaryFile(dir / "restartProperties", info, {"dictionary", "restartProperties", "restart"});
@@ -391,7 +393,7 @@ template <int Dim> void ExplicitSolver<Dim>::readRestart(const std::filesystem::
         throw IOError((dir / "restartProperties").string(),
                       "no referenceFingerprint: written by an earlier PeriSlide, for particles perhaps in another order "
                       "(blockParticles writes them column by column since 2026-12-14); start again from t = 0 (Allclean)");
-    if (info.get<std::string>("referenceFingerprint") != referenceFingerprint<Dim>(model_.referencePositions(), model_.volumes()))
+    if (info.get<std::string>("referenceFingerprint") != referenceFingerprint_)
         throw InputError(info.entry("referenceFingerprint").where,
                          "restart state was written for other reference particles (other positions, volumes or order: "
                          "constant/particles rewritten since, e.g. by blockParticles or renumberParticles); start again "

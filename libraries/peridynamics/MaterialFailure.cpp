@@ -2,7 +2,6 @@
 
 #include "core/Error.hpp"
 
-
 #include <algorithm>
 #include <sstream>
 

@@ -127,7 +127,6 @@ TEST(ParticleOrdering, BlockParticlesWritesTheSlopeColumnByColumn)
     Dictionary d = Dictionary::parse(R"(
         dx 0.49;
         regions { soil { type polygon; vertices ((0 0) (60 0) (40 10) (0 10)); } }
-        sets { toe { type nearestToPoint; point (60 0); count 3; } }
     )", "blockParticlesDict");
     const ParticleCloud cloud = generateParticles(d);
     ASSERT_EQ(cloud.size(), 2040u);
@@ -140,16 +139,8 @@ TEST(ParticleOrdering, BlockParticlesWritesTheSlopeColumnByColumn)
         return p.y() != q.y() ? p.y() < q.y() : p.x() < q.x();
     });
     EXPECT_GE(bandwidthByBruteForce(permuted(cloud.positions, byRows), 3 * dx), 300u);
-    // Ids in the written order; the x coordinate never decreases by more than the slab width.
+    // Ids in the written order; x never decreases (the sets are selected in this order: the
+    // selector tests of ParticleGeneratorTest run on it).
     for (std::size_t i = 0; i < cloud.size(); ++i) EXPECT_EQ(cloud.globalId[i], static_cast<label>(i));
     for (std::size_t i = 1; i < cloud.size(); ++i) EXPECT_GE(cloud.positions[i].x(), cloud.positions[i - 1].x() - 1e-12);
-    // The set is selected in the new order: the 3 particles nearest the toe, found by sorting all.
-    std::vector<label> all(cloud.size());
-    std::iota(all.begin(), all.end(), 0);
-    std::stable_sort(all.begin(), all.end(), [&](label a, label b) {
-        return (cloud.positions[a] - Vector3(60, 0, 0)).norm() < (cloud.positions[b] - Vector3(60, 0, 0)).norm();
-    });
-    std::vector<label> nearest(all.begin(), all.begin() + 3);
-    std::sort(nearest.begin(), nearest.end());
-    EXPECT_EQ(cloud.set("toe"), nearest);
 }

@@ -180,6 +180,16 @@ std::unique_ptr<ExplicitSolver<2>> shakenSlope(ParticleCloud& cloud)
     solver->groundMotion = TimeSeriesTable({0, 0.05, 0.1, 0.2}, {0, 3, -2, 0});
     return solver;
 }
+
+// The restart of shakenSlope(cloud) at its start, written into dir/restart.
+std::filesystem::path writeStartingRestart(const test::TemporaryDirectory& dir, ParticleCloud& cloud)
+{
+    auto writer = shakenSlope(cloud);
+    writer->initialiseAccelerations(Eigen::Vector2d(0, -9.81));
+    const auto restart = dir.path() / "restart";
+    writer->writeRestart(restart, 0.0);
+    return restart;
+}
 } // namespace
 
 TEST(Solver, RestartIsBitIdentical)
@@ -230,7 +240,10 @@ TEST(Solver, OneAndTwoThreadsGiveTheSameBits)
 TEST(Solver, TheThreadsParticleRangesJoinUpToAllParticles)
 {
     // The solver's own loops take threadParticles(t, T) for t < T: whatever split the kernel's
-    // scheduler replays (1200 particles: 37.5 chunks of 32), the ranges must join up to [0, n).
+    // scheduler replays (1200 particles: 38 chunks of 32, the last half full), the ranges must join
+    // up to [0, n), split at chunk boundaries (the equal split of the particles would cut at 600,
+    // not a multiple of 32): with the kernel's two threads as it replays them, with another count
+    // the equal split of the chunks (thread 1 of 3: chunks 38/3 = 12 to 2 x 38/3 = 25).
     ParticleCloud cloud;
     auto solver = shakenSlope(cloud);
     const int saved = omp_get_max_threads();
@@ -251,6 +264,8 @@ TEST(Solver, TheThreadsParticleRangesJoinUpToAllParticles)
         }
         EXPECT_EQ(next, n) << threads << " threads";
     }
+    EXPECT_EQ(solver->model().threadParticles(0, 2).second % 32, 0u);
+    EXPECT_EQ(solver->model().threadParticles(1, 3), (std::pair<std::size_t, std::size_t>(12 * 32, 25 * 32)));
 }
 
 TEST(Solver, ARestartWithAnOutOfPlaneShearOrAnotherBondCountIsRefused)
@@ -260,10 +275,7 @@ TEST(Solver, ARestartWithAnOutOfPlaneShearOrAnotherBondCountIsRefused)
     // another length is refused before anything of it is copied.
     test::TemporaryDirectory dir;
     ParticleCloud cloud;
-    auto writer = shakenSlope(cloud);
-    writer->initialiseAccelerations(Eigen::Vector2d(0, -9.81));
-    const auto restart = dir.path() / "restart";
-    writer->writeRestart(restart, 0.0);
+    const auto restart = writeStartingRestart(dir, cloud);
     const auto bondStressFile = restart / "bondStress";
     const auto original = readField<SymmTensor>(bondStressFile);
     const FieldWriteOptions binary{WriteFormat::binary, 17, "restart"};
@@ -301,11 +313,8 @@ TEST(Solver, ARestartForOtherReferenceParticlesIsRefused)
     // the fingerprint (written before it existed).
     test::TemporaryDirectory dir;
     ParticleCloud cloud;
-    auto writer = shakenSlope(cloud);
-    writer->initialiseAccelerations(Eigen::Vector2d(0, -9.81));
-    const auto restart = dir.path() / "restart";
-    writer->writeRestart(restart, 0.0);
-    const ParticleCloud reordered = reorderedCloud(cloud, bandwidthReducingOrder(cloud.positions, 2, cloud.dx));
+    const auto restart = writeStartingRestart(dir, cloud);
+    const ParticleCloud reordered = reorderedCloud(cloud, bandwidthReducingOrder(cloud));
     ASSERT_NE(reordered.positions, cloud.positions);
     auto reader = makeSolver(reordered, Eigen::Vector2d(0, -9.81));
     try {
