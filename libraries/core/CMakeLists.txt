@@ -1,2 +1,2 @@
-periSlide_add_library(core DEPENDS Eigen3::Eigen)
+periSlide_add_library(core DEPENDS Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(core PRIVATE PERISLIDE_VERSION="${PERISLIDE_VERSION_STRING}")

@@ -35,14 +35,25 @@ DeferredPublication* DeferredPublication::current() { return openOnThisThread; }
 
 void DeferredPublication::add(std::filesystem::path temporary, std::filesystem::path path)
 {
+    const std::lock_guard<std::mutex> lock(addMutex_);
     if (!open_) throw Error("DeferredPublication: a file added after publishInBackground()");
     files_.emplace_back(std::move(temporary), std::move(path));
 }
 
+DeferredPublication::Joined::Joined(DeferredPublication* publication) : previous_(openOnThisThread)
+{
+    if (publication) openOnThisThread = publication;
+}
+
+DeferredPublication::Joined::~Joined() { openOnThisThread = previous_; }
+
 void DeferredPublication::publishInBackground()
 {
-    if (!open_) return;
-    open_ = false;
+    {
+        const std::lock_guard<std::mutex> lock(addMutex_);
+        if (!open_) return;
+        open_ = false;
+    }
     if (openOnThisThread == this) openOnThisThread = nullptr;
     auto publishAll = [this] {
         // In the order written, each synced before its rename; after a failure the rest are not

@@ -12,6 +12,7 @@
 
 #include <exception>
 #include <filesystem>
+#include <mutex>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -35,10 +36,26 @@ public:
 
     /// The publication open on this thread, or nullptr.
     static DeferredPublication* current();
-    /// For writeFileAtomically: the complete, closed temporary file `temporary` is to become `path`.
+    /// For writeFileAtomically: the complete, closed temporary file `temporary` is to become `path`
+    /// (from any thread that joined it).
     void add(std::filesystem::path temporary, std::filesystem::path path);
 
+    /// While it lives on a thread, the files written there join `publication` (when not null), as
+    /// if written on the thread that opened it: for one write time's files written by several
+    /// threads at once. They are published in the order they were completed.
+    class Joined {
+    public:
+        explicit Joined(DeferredPublication* publication);
+        ~Joined();
+        Joined(const Joined&) = delete;
+        Joined& operator=(const Joined&) = delete;
+
+    private:
+        DeferredPublication* previous_;
+    };
+
 private:
+    std::mutex addMutex_;
     std::vector<std::pair<std::filesystem::path, std::filesystem::path>> files_;
     std::thread worker_;
     std::exception_ptr error_;

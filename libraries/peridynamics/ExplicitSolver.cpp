@@ -1,6 +1,7 @@
 #include "peridynamics/ExplicitSolver.hpp"
 
 #include "core/AtomicFile.hpp"
+#include "core/ConcurrentJobs.hpp"
 #include "core/DeferredPublication.hpp"
 #include "core/FoamFile.hpp"
 
@@ -250,13 +251,18 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
     // A write time's files reach the disk in the background while the steps go on; the next write
     // time (and the end of the run) waits for them first, and reports a failure of theirs.
     std::unique_ptr<DeferredPublication> publishing;
+    double writingSeconds = 0; // the steps' wait for the write times, in the summary
+    int writeTimes = 0;
     auto writeNow = [&]() {
         if (!c || lastWritten == s.step) return;
+        const auto start = std::chrono::steady_clock::now();
         if (publishing) publishing->wait();
         publishing = std::make_unique<DeferredPublication>();
         write(*c, timeName(s.step * dt, timePrecision), s.step * dt, log);
         publishing->publishInBackground();
         lastWritten = s.step;
+        ++writeTimes;
+        writingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
     std::int64_t announced = -1;
     while (s.step < nTotal && s.stage < static_cast<std::int64_t>(settings.stages.size())) {
@@ -306,13 +312,18 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
         if (s.step % writeEvery == 0) writeNow();
     }
     writeNow();
-    if (publishing) publishing->wait();
+    if (publishing) {
+        const auto start = std::chrono::steady_clock::now();
+        publishing->wait();
+        writingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
     model_.useStressUpdate(nullptr); // the material itself again, whichever stage the run ended in
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const double steps = static_cast<double>(s.step - firstStep);
     log << "\nEnd: " << steps << " steps in " << wall << " s wall time, "
         << (wall > 0 ? steps * static_cast<double>(model_.nBonds()) / wall : 0.0) << " bond updates per second ("
-        << model_.nBonds() << " bonds, " << omp_get_max_threads() << " threads)\n";
+        << model_.nBonds() << " bonds, " << omp_get_max_threads() << " threads)\n"
+        << "    of which writing " << writingSeconds << " s (" << writeTimes << " write times)\n";
 }
 
 template <int Dim>
@@ -320,27 +331,37 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
 {
     const auto out = c.outputSettings();
     const auto dir = c.timePath(name);
-    std::filesystem::create_directories(dir);
+    std::filesystem::create_directories(dir / "restart");
     const auto opts = out.fieldOptions(name);
-    std::vector<Vec> D(state_.x.size());
-    for (std::size_t i = 0; i < D.size(); ++i) D[i] = state_.x[i] - state_.origin[i];
-    writeField(dir / "D", toVector3<Dim>(D), opts);
-    writeField(dir / "U", toVector3<Dim>(state_.v), opts);
-    writeField(dir / "sigma", model_.averageStress(state_.bonds), opts);
-    writeField(dir / "damage", model_.damage(state_.bonds), opts);
+    // The files at once on the solver's threads, the per-bond restart arrays (about 6 MB of the
+    // tutorial's 6.3) first; restartProperties, which marks a restart complete, after all of them.
+    std::vector<std::function<void()>> files;
+    addRestartArrays(dir / "restart", time, files);
+    files.emplace_back([&] {
+        std::vector<Vec> D(state_.x.size());
+        for (std::size_t i = 0; i < D.size(); ++i) D[i] = state_.x[i] - state_.origin[i];
+        writeField(dir / "D", toVector3<Dim>(D), opts);
+    });
+    files.emplace_back([&] { writeField(dir / "U", toVector3<Dim>(state_.v), opts); });
+    files.emplace_back([&] { writeField(dir / "sigma", model_.averageStress(state_.bonds), opts); });
+    files.emplace_back([&] { writeField(dir / "damage", model_.damage(state_.bonds), opts); });
     std::string extra;
     if (failure) {
-        writeField(dir / "failed", failedParticles(model_.families(), state_.bonds), opts);
+        files.emplace_back([&] { writeField(dir / "failed", failedParticles(model_.families(), state_.bonds), opts); });
         extra += " failed";
     }
-    for (const auto& variable : material_->outputVariableNames()) {
-        writeField(dir / variable,
-                   averageInternalVariable(variable, *material_, model_.families(), state_.bonds.nInternal,
-                                           state_.bonds.internal, state_.bonds.intact),
-                   opts);
+    const auto variables = material_->outputVariableNames();
+    for (const auto& variable : variables) {
+        files.emplace_back([&] {
+            writeField(dir / variable,
+                       averageInternalVariable(variable, *material_, model_.families(), state_.bonds.nInternal,
+                                               state_.bonds.internal, state_.bonds.intact),
+                       opts);
+        });
         extra += " " + variable;
     }
-    writeRestart(dir / "restart", time);
+    runConcurrently(files);
+    writeRestartProperties(dir / "restart");
     log << "    wrote D U sigma damage" << extra << " and restart/ to " << dir.string()
         << (DeferredPublication::current() ? " (synced to disk in the background)" : "") << "\n";
 }
@@ -348,21 +369,40 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
 template <int Dim> void ExplicitSolver<Dim>::writeRestart(const std::filesystem::path& dir, double time) const
 {
     std::filesystem::create_directories(dir);
-    FieldWriteOptions bin{WriteFormat::binary, 17, "restart"};
+    std::vector<std::function<void()>> files;
+    addRestartArrays(dir, time, files);
+    runConcurrently(files);
+    writeRestartProperties(dir);
+}
+
+template <int Dim>
+void ExplicitSolver<Dim>::addRestartArrays(const std::filesystem::path& dir, double time,
+                                           std::vector<std::function<void()>>& files) const
+{
+    static const FieldWriteOptions bin{WriteFormat::binary, 17, "restart"};
     const auto& s = state_;
-    writeField(dir / "x", toVector3<Dim>(s.x), bin);
-    writeField(dir / "v", toVector3<Dim>(s.v), bin);
-    writeField(dir / "a", toVector3<Dim>(s.a), bin);
-    writeField(dir / "origin", toVector3<Dim>(s.origin), bin);
-    std::vector<SymmTensor> stress(model_.nBonds());
-    for (std::size_t b = 0; b < stress.size(); ++b)
-        for (int k = 0; k < 6; ++k) stress[b].component[k] = s.bonds.stress[k * s.bonds.stride + b];
-    writeField(dir / "bondStress", stress, bin);
-    writeField(dir / "bondInternal", s.bonds.internal, bin);
-    std::vector<label> intact(s.bonds.intact.begin(), s.bonds.intact.end());
-    writeField(dir / "bondIntact", intact, bin);
-    writeField(dir / "counters", std::vector<label>{s.step, s.stage, s.stageStartStep}, bin);
-    writeField(dir / "scalars", std::vector<double>{s.peakKineticEnergy, time}, bin);
+    files.emplace_back([&, dir] { writeField(dir / "bondInternal", s.bonds.internal, bin); });
+    files.emplace_back([&, dir] {
+        std::vector<SymmTensor> stress(model_.nBonds());
+        for (std::size_t b = 0; b < stress.size(); ++b)
+            for (int k = 0; k < 6; ++k) stress[b].component[k] = s.bonds.stress[k * s.bonds.stride + b];
+        writeField(dir / "bondStress", stress, bin);
+    });
+    files.emplace_back([&, dir] {
+        std::vector<label> intact(s.bonds.intact.begin(), s.bonds.intact.end());
+        writeField(dir / "bondIntact", intact, bin);
+    });
+    files.emplace_back([&, dir] { writeField(dir / "x", toVector3<Dim>(s.x), bin); });
+    files.emplace_back([&, dir] { writeField(dir / "v", toVector3<Dim>(s.v), bin); });
+    files.emplace_back([&, dir] { writeField(dir / "a", toVector3<Dim>(s.a), bin); });
+    files.emplace_back([&, dir] { writeField(dir / "origin", toVector3<Dim>(s.origin), bin); });
+    files.emplace_back([&, dir] { writeField(dir / "counters", std::vector<label>{s.step, s.stage, s.stageStartStep}, bin); });
+    files.emplace_back([&, dir, time] { writeField(dir / "scalars", std::vector<double>{s.peakKineticEnergy, time}, bin); });
+}
+
+template <int Dim> void ExplicitSolver<Dim>::writeRestartProperties(const std::filesystem::path& dir) const
+{
+    const auto& s = state_;
     Dictionary info;
     info.setValue("nDim", Dim);
     info.setValue("nParticles", static_cast<std::int64_t>(model_.nParticles()));

@@ -14,6 +14,7 @@
 #include "peridynamics/SolverSettings.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -80,6 +81,10 @@ public:
     void readRestart(const std::filesystem::path& dir);
 
 private:
+    /// The restart state's arrays as jobs for runConcurrently (the per-bond ones, the largest, first).
+    void addRestartArrays(const std::filesystem::path& dir, double time, std::vector<std::function<void()>>& files) const;
+    /// Written after the arrays: a restart/ is complete when it has this file.
+    void writeRestartProperties(const std::filesystem::path& dir) const;
     void advanceStage(const SolverSettings& settings, std::ostream& log);
     void useStageMaterial(const StageSettings& stage);
     std::string failureSummary() const;

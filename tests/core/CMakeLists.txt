@@ -1,1 +1,1 @@
-periSlide_add_test_suite(core DEPENDS core)
+periSlide_add_test_suite(core DEPENDS core OpenMP::OpenMP_CXX)

@@ -1,0 +1,18 @@
+#pragma once
+// Independent jobs run at once on the OpenMP threads: the files of one write time. Writing a file
+// is mostly the kernel copying it into the page cache, one thread's work (about 0.3-0.7 GB/s on the
+// project's VM, whose 2 cores took 9-20 ms for 6.3 MB from one thread and 2.5-8 ms from two); meanwhile
+// the solver's other threads would only wait for the next step.
+
+#include <functional>
+#include <vector>
+
+namespace periSlide {
+
+/// Runs every job once on the OpenMP threads, each thread taking the next job in the given order
+/// when it comes free (so give the longest first). Files that a job writes join the
+/// DeferredPublication open on the calling thread, if any. All jobs run even when one fails; then
+/// the exception of the first failed job, in the given order, is rethrown.
+void runConcurrently(const std::vector<std::function<void()>>& jobs);
+
+} // namespace periSlide
