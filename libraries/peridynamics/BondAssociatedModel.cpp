@@ -652,9 +652,11 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
         P[2][c] = a * (sxy * fyy - syy * fxy);  // P_yx
         P[3][c] = a * (-sxy * fyx + syy * fxx); // P_yy
     }
+    // All lanes, padding too: the callers' rows have room for a whole batch past their bonds, and
+    // nothing reads those lanes. (Storing `count` lanes became a call of memcpy per row, 4 a batch.)
     for (int k = 0; k < 4; ++k)
 #pragma omp simd
-        for (int c = 0; c < count; ++c) ap[k * apStride + c] = P[k][c];
+        for (int c = 0; c < stressLanes; ++c) ap[k * apStride + c] = P[k][c];
     if (allLive) {
         // Every lane stored: vector stores, no per-lane tests.
         for (int k = 0; k < 4; ++k) std::memcpy(state.F.data() + fromSoA[k] * st + b0, Fn[k], sizeof Fn[k]);

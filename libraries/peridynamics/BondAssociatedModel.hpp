@@ -139,7 +139,8 @@ private:
     // update in one flat sweep; sets invertedFlag_ of them.
     void planeStrainChunk(std::size_t A0, std::size_t A1, const std::vector<Vec>& x, BondState<Dim>& state, double* scratch);
     // The Hughes-Winget and material update of the bonds b0..b0+count (count <= stressLanes) from their new
-    // F at F[ij * fStride + c], alpha P into ap[ij * apStride + c]; returns the lanes (bit c: bond
+    // F at F[ij * fStride + c], alpha P into ap[ij * apStride + c] (all stressLanes lanes of each
+    // row: the rows need room for them); returns the lanes (bit c: bond
     // b0 + c) of intact bonds with det F_xi <= 0.
     std::uint32_t planeStrainLanes(std::int64_t b0, int count, const double* F, std::size_t fStride, BondState<Dim>& state,
                                    double* ap, std::size_t apStride) const;
