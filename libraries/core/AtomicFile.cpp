@@ -45,7 +45,13 @@ void writeFileAtomically(const std::filesystem::path& path, const std::function<
         throw;
     }
     if (DeferredPublication* later = DeferredPublication::current()) {
-        later->add(tmp, path);
+        try {
+            later->add(tmp, path);
+        } catch (...) {
+            std::error_code ignored;
+            fs::remove(tmp, ignored); // not taken: nobody would publish or remove it
+            throw;
+        }
         return;
     }
     publishTemporaryFile(tmp, path);

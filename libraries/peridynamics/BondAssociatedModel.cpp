@@ -449,7 +449,7 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
     }
     constexpr int D2 = Dim * Dim;
     const int maxPad = padded(maxFamily_);
-    // Rows of fs >= nPad + stressLanes (the stress update reads whole vectors of lanes).
+    // Rows of fs >= nPad + stressLanes (the stress update reads and writes whole vectors of lanes).
     const std::size_t fs = static_cast<std::size_t>(maxPad + stressLanes);
     double* Fnew = scratch + (D2 + Dim) * maxPad; // D2 x fs: F_xi at x, after the scratch of deformationGradients
     double* ap = Fnew + D2 * fs;                  // D2 x fs: alpha_xi P_xi, then alpha_xi P_xi K_xi^-1 (variational)
@@ -548,7 +548,8 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
 {
     // The Hughes-Winget update (eq. 37-46, as in constitutive/HughesWinget.hpp) and P = sigma cof F
     // for `stressLanes` consecutive bonds at once, structure of arrays, so that it vectorises; then
-    // the material's batch update. Padding lanes compute garbage that is never stored.
+    // the material's batch update. Padding lanes compute garbage that is never stored in the state
+    // (only in ap's padding, which nothing reads).
     ConstitutiveModel::Batch batch;
     batch.count = count;
     double Fn[4][stressLanes], Fo[4][stressLanes];
@@ -568,7 +569,8 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
     } else {
         for (int c = 0; c < stressLanes; ++c) live[c] = c < count && state.intact[b0 + c] ? 1.0 : 0.0;
     }
-    // Structure of arrays: lanes past `count` read the next bonds (or the padding), never stored.
+    // Structure of arrays: lanes past `count` read the next bonds (or the padding), never stored in
+    // the state.
     // The out-of-plane shears sigma_xz, sigma_yz are zero in plane strain (they start at zero, and
     // with zero xz, yz strain increments and a rotation about z no update makes them anything
     // else): neither read nor written here, which saves a sixth of the state's traffic.

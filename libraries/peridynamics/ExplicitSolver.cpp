@@ -333,6 +333,7 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
     const auto dir = c.timePath(name);
     std::filesystem::create_directories(dir / "restart");
     const auto opts = out.fieldOptions(name);
+    removeRestartMarker(dir / "restart");
     // The files at once on the solver's threads, the per-bond restart arrays (about 6 MB of the
     // tutorial's 6.3) first; restartProperties, which marks a restart complete, after all of them.
     std::vector<std::function<void()>> files;
@@ -369,6 +370,7 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
 template <int Dim> void ExplicitSolver<Dim>::writeRestart(const std::filesystem::path& dir, double time) const
 {
     std::filesystem::create_directories(dir);
+    removeRestartMarker(dir);
     std::vector<std::function<void()>> files;
     addRestartArrays(dir, time, files);
     runConcurrently(files);
@@ -379,25 +381,41 @@ template <int Dim>
 void ExplicitSolver<Dim>::addRestartArrays(const std::filesystem::path& dir, double time,
                                            std::vector<std::function<void()>>& files) const
 {
+    // The jobs run after this returns: each captures what it uses by value (dir, time) or through this.
     static const FieldWriteOptions bin{WriteFormat::binary, 17, "restart"};
-    const auto& s = state_;
-    files.emplace_back([&, dir] { writeField(dir / "bondInternal", s.bonds.internal, bin); });
-    files.emplace_back([&, dir] {
+    files.emplace_back([this, dir] {
+        const auto& internal = state_.bonds.internal;
+        writeField(dir / "bondInternal", internal, bin);
+    });
+    files.emplace_back([this, dir] {
+        const auto& bonds = state_.bonds;
         std::vector<SymmTensor> stress(model_.nBonds());
         for (std::size_t b = 0; b < stress.size(); ++b)
-            for (int k = 0; k < 6; ++k) stress[b].component[k] = s.bonds.stress[k * s.bonds.stride + b];
+            for (int k = 0; k < 6; ++k) stress[b].component[k] = bonds.stress[k * bonds.stride + b];
         writeField(dir / "bondStress", stress, bin);
     });
-    files.emplace_back([&, dir] {
-        std::vector<label> intact(s.bonds.intact.begin(), s.bonds.intact.end());
+    files.emplace_back([this, dir] {
+        std::vector<label> intact(state_.bonds.intact.begin(), state_.bonds.intact.end());
         writeField(dir / "bondIntact", intact, bin);
     });
-    files.emplace_back([&, dir] { writeField(dir / "x", toVector3<Dim>(s.x), bin); });
-    files.emplace_back([&, dir] { writeField(dir / "v", toVector3<Dim>(s.v), bin); });
-    files.emplace_back([&, dir] { writeField(dir / "a", toVector3<Dim>(s.a), bin); });
-    files.emplace_back([&, dir] { writeField(dir / "origin", toVector3<Dim>(s.origin), bin); });
-    files.emplace_back([&, dir] { writeField(dir / "counters", std::vector<label>{s.step, s.stage, s.stageStartStep}, bin); });
-    files.emplace_back([&, dir, time] { writeField(dir / "scalars", std::vector<double>{s.peakKineticEnergy, time}, bin); });
+    files.emplace_back([this, dir] { writeField(dir / "x", toVector3<Dim>(state_.x), bin); });
+    files.emplace_back([this, dir] { writeField(dir / "v", toVector3<Dim>(state_.v), bin); });
+    files.emplace_back([this, dir] { writeField(dir / "a", toVector3<Dim>(state_.a), bin); });
+    files.emplace_back([this, dir] { writeField(dir / "origin", toVector3<Dim>(state_.origin), bin); });
+    files.emplace_back([this, dir] {
+        writeField(dir / "counters", std::vector<label>{state_.step, state_.stage, state_.stageStartStep}, bin);
+    });
+    files.emplace_back([this, dir, time] { writeField(dir / "scalars", std::vector<double>{state_.peakKineticEnergy, time}, bin); });
+}
+
+template <int Dim> void ExplicitSolver<Dim>::removeRestartMarker(const std::filesystem::path& dir) const
+{
+    // A restart/ rewritten in place (a run again over its own time folders) is incomplete until its
+    // new restartProperties appears: the old one goes first, so that a rewrite that fails or is
+    // killed half-way never leaves the old marker beside a mixture of old and new arrays.
+    std::error_code ec;
+    std::filesystem::remove(dir / "restartProperties", ec);
+    if (ec) throw IOError((dir / "restartProperties").string(), "cannot remove the old restart marker: " + ec.message());
 }
 
 template <int Dim> void ExplicitSolver<Dim>::writeRestartProperties(const std::filesystem::path& dir) const

@@ -83,6 +83,8 @@ public:
 private:
     /// The restart state's arrays as jobs for runConcurrently (the per-bond ones, the largest, first).
     void addRestartArrays(const std::filesystem::path& dir, double time, std::vector<std::function<void()>>& files) const;
+    /// Removes dir/restartProperties (if any) before its restart is rewritten.
+    void removeRestartMarker(const std::filesystem::path& dir) const;
     /// Written after the arrays: a restart/ is complete when it has this file.
     void writeRestartProperties(const std::filesystem::path& dir) const;
     void advanceStage(const SolverSettings& settings, std::ostream& log);

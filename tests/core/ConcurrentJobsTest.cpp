@@ -13,6 +13,7 @@
 #include <omp.h>
 
 #include <atomic>
+#include <chrono>
 #include <set>
 #include <string>
 #include <thread>
@@ -22,30 +23,49 @@ using namespace periSlide;
 namespace fs = std::filesystem;
 
 namespace {
-// Two OpenMP threads for one test, whatever OMP_NUM_THREADS says (the machine may have one core:
-// the threads still exist and share the jobs).
+// Two OpenMP threads for one test, whatever OMP_NUM_THREADS says.
 struct TwoThreads {
     int before = omp_get_max_threads();
     TwoThreads() { omp_set_num_threads(2); }
     ~TwoThreads() { omp_set_num_threads(before); }
 };
+// The number of threads in the team that runConcurrently gets now (OMP_DYNAMIC or OMP_THREAD_LIMIT
+// may give fewer than asked).
+int teamSize()
+{
+    int n = 1;
+#pragma omp parallel
+#pragma omp single
+    n = omp_get_num_threads();
+    return n;
+}
 } // namespace
 
 TEST(ConcurrentJobs, EveryJobRunsOnceAndTheThreadsShareThem)
 {
     const TwoThreads two;
+    if (teamSize() < 2) GTEST_SKIP() << "the OpenMP runtime gives one thread here (OMP_DYNAMIC, OMP_THREAD_LIMIT)";
     constexpr int n = 64;
     std::vector<std::atomic<int>> runs(n);
     std::vector<int> thread(n, -1);
+    // Job 0 waits until a job has started on another thread (at most 10 s): a runner that kept all
+    // jobs on one thread, in turn, would never start another while job 0 waits.
+    std::atomic<bool> otherStarted{false};
     std::vector<std::function<void()>> jobs;
     for (int j = 0; j < n; ++j)
         jobs.emplace_back([&, j] {
             ++runs[j];
             thread[j] = omp_get_thread_num();
-            std::this_thread::sleep_for(std::chrono::microseconds(200)); // so that one thread cannot take them all
+            if (j == 0) {
+                const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+                while (!otherStarted && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+            } else if (thread[j] != thread[0]) {
+                otherStarted = true;
+            }
         });
     runConcurrently(jobs);
     for (int j = 0; j < n; ++j) EXPECT_EQ(runs[j].load(), 1) << "job " << j;
+    EXPECT_TRUE(otherStarted) << "no job ran beside job 0";
     const std::set<int> threads(thread.begin(), thread.end());
     EXPECT_EQ(threads, (std::set<int>{0, 1})) << "2 OpenMP threads, but not both took jobs";
 }
@@ -58,7 +78,6 @@ TEST(ConcurrentJobs, FilesOfAllThreadsJoinTheCallersPublication)
     for (int j = 0; j < 8; ++j)
         jobs.emplace_back([&, j] {
             writeFileAtomically(dir.path() / std::to_string(j), [&](std::ostream& os) { os << j; });
-            std::this_thread::sleep_for(std::chrono::milliseconds(2));
         });
     {
         DeferredPublication publication;
@@ -89,7 +108,11 @@ TEST(ConcurrentJobs, AllRunDespiteAFailureAndTheFirstFailureInOrderIsRethrown)
         jobs.emplace_back([&, j] {
             ++runs[j];
             if (j == 4) throw IOError("file four", "cannot write");
-            if (j == 2) throw IOError("file two", "cannot write");
+            if (j == 2) {
+                // Later in time than job 4's failure (with two threads), first in order: its error is the one.
+                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+                throw IOError("file two", "cannot write");
+            }
         });
     try {
         runConcurrently(jobs);

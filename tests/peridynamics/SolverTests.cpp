@@ -339,6 +339,30 @@ TEST(Solver, ARestartForOtherReferenceParticlesIsRefused)
     }
 }
 
+TEST(Solver, ARestartThatFailsToBeWrittenIsNotMarkedComplete)
+{
+    // The restart's files are written by several threads at once, restartProperties (what makes a
+    // restart/ one to resume from) after all of them. A rewrite in place whose bondStress cannot be
+    // written (a folder of that name is in the way of the rename) must leave no marker: neither a new
+    // one nor the old one beside the arrays of two different writes.
+    test::TemporaryDirectory dir;
+    ParticleCloud cloud;
+    const auto restart = writeStartingRestart(dir, cloud);
+    ASSERT_TRUE(std::filesystem::exists(restart / "restartProperties"));
+    std::filesystem::remove(restart / "bondStress");
+    dir.write("restart/bondStress/in the way", "");
+    auto writer = shakenSlope(cloud);
+    writer->initialiseAccelerations(Eigen::Vector2d(0, -9.81));
+    try {
+        writer->writeRestart(restart, 0.0);
+        ADD_FAILURE() << "the write of bondStress did not fail";
+    } catch (const IOError& e) {
+        EXPECT_NE(std::string(e.what()).find("bondStress"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(restart / "restartProperties")) << "an incomplete restart is marked complete";
+    EXPECT_TRUE(std::filesystem::exists(restart / "bondInternal")) << "the other arrays are written all the same";
+}
+
 TEST(Solver, RandomPerturbationStaysBoundedWithoutZeroEnergyModes)
 {
     // A free elastic block kicked with random particle velocities (every wavelength down to the
