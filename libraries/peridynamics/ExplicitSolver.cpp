@@ -251,6 +251,9 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
     // A write time's files reach the disk in the background while the steps go on; the next write
     // time (and the end of the run) waits for them first, and reports a failure of theirs.
     std::unique_ptr<DeferredPublication> publishing;
+    auto secondsSince = [](std::chrono::steady_clock::time_point start) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
     double writingSeconds = 0; // the steps' wait for the write times, in the summary
     int writeTimes = 0;
     auto writeNow = [&]() {
@@ -262,7 +265,7 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
         publishing->publishInBackground();
         lastWritten = s.step;
         ++writeTimes;
-        writingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        writingSeconds += secondsSince(start);
     };
     std::int64_t announced = -1;
     while (s.step < nTotal && s.stage < static_cast<std::int64_t>(settings.stages.size())) {
@@ -299,7 +302,7 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
             }
         }
         if (s.step % settings.logInterval == 0 || s.step == nTotal) {
-            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+            const double elapsed = secondsSince(wall0);
             const double perStep = elapsed / static_cast<double>(s.step - firstStep);
             log << "t = " << std::setprecision(6) << s.step * dt << "  step " << s.step << "  stage " << st.name
                 << "  kinetic energy " << kineticEnergy() << " J  max |U| " << maxSpeed() << " m/s  ETA "
@@ -315,10 +318,10 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
     if (publishing) {
         const auto start = std::chrono::steady_clock::now();
         publishing->wait();
-        writingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        writingSeconds += secondsSince(start);
     }
     model_.useStressUpdate(nullptr); // the material itself again, whichever stage the run ended in
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const double wall = secondsSince(wall0);
     const double steps = static_cast<double>(s.step - firstStep);
     log << "\nEnd: " << steps << " steps in " << wall << " s wall time, "
         << (wall > 0 ? steps * static_cast<double>(model_.nBonds()) / wall : 0.0) << " bond updates per second ("
@@ -331,29 +334,25 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
 {
     const auto out = c.outputSettings();
     const auto dir = c.timePath(name);
-    std::filesystem::create_directories(dir / "restart");
     const auto opts = out.fieldOptions(name);
-    removeRestartMarker(dir / "restart");
-    // The files at once on the solver's threads, the per-bond restart arrays (about 6 MB of the
-    // tutorial's 6.3) first; restartProperties, which marks a restart complete, after all of them.
-    std::vector<std::function<void()>> files;
-    addRestartArrays(dir / "restart", time, files);
-    files.emplace_back([&] {
+    // The fields, written with the restart state's files (after them, the largest).
+    std::vector<std::function<void()>> fields;
+    fields.emplace_back([&] {
         std::vector<Vec> D(state_.x.size());
         for (std::size_t i = 0; i < D.size(); ++i) D[i] = state_.x[i] - state_.origin[i];
         writeField(dir / "D", toVector3<Dim>(D), opts);
     });
-    files.emplace_back([&] { writeField(dir / "U", toVector3<Dim>(state_.v), opts); });
-    files.emplace_back([&] { writeField(dir / "sigma", model_.averageStress(state_.bonds), opts); });
-    files.emplace_back([&] { writeField(dir / "damage", model_.damage(state_.bonds), opts); });
+    fields.emplace_back([&] { writeField(dir / "U", toVector3<Dim>(state_.v), opts); });
+    fields.emplace_back([&] { writeField(dir / "sigma", model_.averageStress(state_.bonds), opts); });
+    fields.emplace_back([&] { writeField(dir / "damage", model_.damage(state_.bonds), opts); });
     std::string extra;
     if (failure) {
-        files.emplace_back([&] { writeField(dir / "failed", failedParticles(model_.families(), state_.bonds), opts); });
+        fields.emplace_back([&] { writeField(dir / "failed", failedParticles(model_.families(), state_.bonds), opts); });
         extra += " failed";
     }
     const auto variables = material_->outputVariableNames();
     for (const auto& variable : variables) {
-        files.emplace_back([&] {
+        fields.emplace_back([&] {
             writeField(dir / variable,
                        averageInternalVariable(variable, *material_, model_.families(), state_.bonds.nInternal,
                                                state_.bonds.internal, state_.bonds.intact),
@@ -361,51 +360,39 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
         });
         extra += " " + variable;
     }
-    runConcurrently(files);
-    writeRestartProperties(dir / "restart");
+    writeRestart(dir / "restart", time, fields);
     log << "    wrote D U sigma damage" << extra << " and restart/ to " << dir.string()
         << (DeferredPublication::current() ? " (synced to disk in the background)" : "") << "\n";
 }
 
-template <int Dim> void ExplicitSolver<Dim>::writeRestart(const std::filesystem::path& dir, double time) const
+template <int Dim>
+void ExplicitSolver<Dim>::writeRestart(const std::filesystem::path& dir, double time,
+                                       const std::vector<std::function<void()>>& alsoWrite) const
 {
     std::filesystem::create_directories(dir);
     removeRestartMarker(dir);
-    std::vector<std::function<void()>> files;
-    addRestartArrays(dir, time, files);
-    runConcurrently(files);
-    writeRestartProperties(dir);
-}
-
-template <int Dim>
-void ExplicitSolver<Dim>::addRestartArrays(const std::filesystem::path& dir, double time,
-                                           std::vector<std::function<void()>>& files) const
-{
-    // The jobs run after this returns: each captures what it uses by value (dir, time) or through this.
+    // All files at once on the solver's threads, the per-bond arrays (about 6 MB of the tutorial's
+    // 6.3 a write time) first; restartProperties, which marks the restart complete, after all of them.
     static const FieldWriteOptions bin{WriteFormat::binary, 17, "restart"};
-    files.emplace_back([this, dir] {
-        const auto& internal = state_.bonds.internal;
-        writeField(dir / "bondInternal", internal, bin);
-    });
-    files.emplace_back([this, dir] {
-        const auto& bonds = state_.bonds;
+    const auto& s = state_;
+    std::vector<std::function<void()>> files;
+    files.emplace_back([&] { writeField(dir / "bondInternal", s.bonds.internal, bin); });
+    files.emplace_back([&] {
         std::vector<SymmTensor> stress(model_.nBonds());
         for (std::size_t b = 0; b < stress.size(); ++b)
-            for (int k = 0; k < 6; ++k) stress[b].component[k] = bonds.stress[k * bonds.stride + b];
+            for (int k = 0; k < 6; ++k) stress[b].component[k] = s.bonds.stress[k * s.bonds.stride + b];
         writeField(dir / "bondStress", stress, bin);
     });
-    files.emplace_back([this, dir] {
-        std::vector<label> intact(state_.bonds.intact.begin(), state_.bonds.intact.end());
-        writeField(dir / "bondIntact", intact, bin);
-    });
-    files.emplace_back([this, dir] { writeField(dir / "x", toVector3<Dim>(state_.x), bin); });
-    files.emplace_back([this, dir] { writeField(dir / "v", toVector3<Dim>(state_.v), bin); });
-    files.emplace_back([this, dir] { writeField(dir / "a", toVector3<Dim>(state_.a), bin); });
-    files.emplace_back([this, dir] { writeField(dir / "origin", toVector3<Dim>(state_.origin), bin); });
-    files.emplace_back([this, dir] {
-        writeField(dir / "counters", std::vector<label>{state_.step, state_.stage, state_.stageStartStep}, bin);
-    });
-    files.emplace_back([this, dir, time] { writeField(dir / "scalars", std::vector<double>{state_.peakKineticEnergy, time}, bin); });
+    files.emplace_back([&] { writeField(dir / "bondIntact", std::vector<label>(s.bonds.intact.begin(), s.bonds.intact.end()), bin); });
+    files.emplace_back([&] { writeField(dir / "x", toVector3<Dim>(s.x), bin); });
+    files.emplace_back([&] { writeField(dir / "v", toVector3<Dim>(s.v), bin); });
+    files.emplace_back([&] { writeField(dir / "a", toVector3<Dim>(s.a), bin); });
+    files.emplace_back([&] { writeField(dir / "origin", toVector3<Dim>(s.origin), bin); });
+    files.emplace_back([&] { writeField(dir / "counters", std::vector<label>{s.step, s.stage, s.stageStartStep}, bin); });
+    files.emplace_back([&] { writeField(dir / "scalars", std::vector<double>{s.peakKineticEnergy, time}, bin); });
+    files.insert(files.end(), alsoWrite.begin(), alsoWrite.end());
+    runConcurrently(files);
+    writeRestartProperties(dir);
 }
 
 template <int Dim> void ExplicitSolver<Dim>::removeRestartMarker(const std::filesystem::path& dir) const

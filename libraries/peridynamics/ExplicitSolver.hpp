@@ -77,12 +77,12 @@ public:
     /// Per-particle fields D, U, sigma, damage into <case>/<timeName>/, restart state into
     /// <case>/<timeName>/restart/ (binary).
     void write(const Case& c, const std::string& timeName, double time, std::ostream& log) const;
-    void writeRestart(const std::filesystem::path& dir, double time) const;
+    /// The restart state into dir (binary), `alsoWrite`'s files written alongside (the other jobs of
+    /// a write time), restartProperties after all of them.
+    void writeRestart(const std::filesystem::path& dir, double time, const std::vector<std::function<void()>>& alsoWrite = {}) const;
     void readRestart(const std::filesystem::path& dir);
 
 private:
-    /// The restart state's arrays as jobs for runConcurrently (the per-bond ones, the largest, first).
-    void addRestartArrays(const std::filesystem::path& dir, double time, std::vector<std::function<void()>>& files) const;
     /// Removes dir/restartProperties (if any) before its restart is rewritten.
     void removeRestartMarker(const std::filesystem::path& dir) const;
     /// Written after the arrays: a restart/ is complete when it has this file.

@@ -48,19 +48,26 @@ TEST(ConcurrentJobs, EveryJobRunsOnceAndTheThreadsShareThem)
     constexpr int n = 64;
     std::vector<std::atomic<int>> runs(n);
     std::vector<int> thread(n, -1);
-    // Job 0 waits until a job has started on another thread (at most 10 s): a runner that kept all
-    // jobs on one thread, in turn, would never start another while job 0 waits.
+    // Job 0 waits (at most 10 s) until a job has run on another thread, and the others wait (as
+    // long) for job 0 to have begun: a runner that kept all jobs on one thread, one after another,
+    // never gets a second job going while job 0 waits.
+    std::atomic<int> jobZeroThread{-1};
     std::atomic<bool> otherStarted{false};
+    auto waitFor = [](auto&& condition) {
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+        while (!condition() && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+    };
     std::vector<std::function<void()>> jobs;
     for (int j = 0; j < n; ++j)
         jobs.emplace_back([&, j] {
             ++runs[j];
             thread[j] = omp_get_thread_num();
             if (j == 0) {
-                const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-                while (!otherStarted && std::chrono::steady_clock::now() < until) std::this_thread::yield();
-            } else if (thread[j] != thread[0]) {
-                otherStarted = true;
+                jobZeroThread = thread[0];
+                waitFor([&] { return otherStarted.load(); });
+            } else {
+                waitFor([&] { return jobZeroThread.load() >= 0; });
+                if (jobZeroThread != thread[j]) otherStarted = true;
             }
         });
     runConcurrently(jobs);
