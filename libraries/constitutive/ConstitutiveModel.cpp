@@ -27,7 +27,7 @@ void ConstitutiveModel::integrate(Batch& batch) const
             gamma(row[k], col[k]) = gamma(col[k], row[k]) = batch.strainIncrement[k][c];
             sigma(row[k], col[k]) = sigma(col[k], row[k]) = batch.stress[k][c];
         }
-        integrate(gamma, sigma, batch.q[c]);
+        integrate(gamma, sigma, batch.variables(c));
         for (int k = 0; k < 6; ++k) batch.stress[k][c] = 0.5 * (sigma(row[k], col[k]) + sigma(col[k], row[k]));
     }
 }

@@ -12,6 +12,7 @@
 // Models are chosen by name (`model linearElastic;`) through ConstitutiveModelRegistry: a new
 // model is one new .cpp file with a static registration.
 
+#include "constitutive/InternalVariables.hpp"
 #include "core/Dictionary.hpp"
 
 #include <Eigen/Core>
@@ -47,29 +48,31 @@ public:
     /// and their initial values.
     virtual int nInternalVariables() const { return 0; }
     virtual std::vector<std::string> internalVariableNames() const { return {}; }
-    virtual void initialiseInternalVariables(double* /*q*/) const {}
+    virtual void initialiseInternalVariables(InternalVariables /*q*/) const {}
 
     /// Per-particle property fields (e.g. a random cohesion field from setCohesionField, written
     /// to 0/cohesion) that override the uniform value of constant/materialProperties: their names,
     /// and how one field value sets a bond's internal variables (called once per bond of the
     /// particle, before the first step; a restart keeps the bonds' own values instead).
     virtual std::vector<std::string> particleFieldNames() const { return {}; }
-    virtual void applyParticleField(const std::string& /*name*/, double /*value*/, double* /*q*/) const {}
+    virtual void applyParticleField(const std::string& /*name*/, double /*value*/, InternalVariables /*q*/) const {}
     /// Internal variables worth writing per particle at each write time (averaged over its bonds),
     /// e.g. the equivalent plastic strain.
     virtual std::vector<std::string> outputVariableNames() const { return {}; }
 
     /// Eq. 43-44: stress <- stress + Delta sigma(strainIncrement, q). `stress` enters as the
     /// objective (rotated) stress of the previous step and leaves as the stress of the new step;
-    /// `q` points to this bond's nInternalVariables() values. Called concurrently for different
-    /// bonds: implementations must not modify the model object.
-    virtual void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, double* q) const = 0;
+    /// `q` holds this bond's nInternalVariables() values. Called concurrently for different bonds:
+    /// implementations must not modify the model object.
+    virtual void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, InternalVariables q) const = 0;
 
     /// Up to `lanes` bonds at once, in structure-of-arrays form (component-major: xx xy xz yy yz zz
     /// for both the strain increment and the stress), for the vectorised 2D kernel. The default
     /// calls integrate() bond by bond; a model may override it with a loop the compiler vectorises.
-    /// The caller fills all `lanes` entries of q (lanes past `count` with any valid pointer or none:
-    /// a model must not dereference them) and may find the stress of lanes past `count` overwritten.
+    /// The internal variables are rows too: variable k of lane c at q[k * qStride + c], all `lanes`
+    /// lanes of every row readable and writable and holding a valid state (lanes past `count` a copy
+    /// of some bond's), so that a model loads and stores whole vectors: the caller keeps only the
+    /// lanes below `count`, and may find the stress and variables of the others overwritten.
     /// (16: the plane-strain kernel's stress update then works on two AVX-512 registers per value,
     /// two independent chains; DruckerPrager takes its batch as two vectors of 8 side by side.)
     static constexpr int lanes = 16;
@@ -77,7 +80,9 @@ public:
         int count = 0;
         double strainIncrement[6][lanes];
         double stress[6][lanes];
-        double* q[lanes];
+        double* q = nullptr; // (none for a model without internal variables)
+        std::size_t qStride = 0;
+        InternalVariables variables(int lane) const { return {q ? q + lane : nullptr, qStride}; }
     };
     virtual void integrate(Batch& batch) const;
 

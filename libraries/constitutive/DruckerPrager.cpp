@@ -143,7 +143,6 @@ DruckerPrager::DruckerPrager(const Parameters& p) : par_(p)
     K_ = p.E / (3.0 * (1.0 - 2.0 * p.nu));
     mu_ = p.E / (2.0 * (1.0 + p.nu));
     lambda_ = K_ - 2.0 * mu_ / 3.0;
-    initialiseInternalVariables(paddingState_.data());
 }
 
 namespace {
@@ -210,12 +209,12 @@ std::vector<std::string> DruckerPrager::internalVariableNames() const
             "cohesion",                "frictionAngle",        "dilationAngle"};
 }
 
-void DruckerPrager::initialiseInternalVariables(double* q) const
+void DruckerPrager::initialiseInternalVariables(InternalVariables q) const
 {
     setInitialStrength(q, par_.cohesion, par_.frictionAngle, par_.dilationAngle);
 }
 
-void DruckerPrager::setInitialStrength(double* q, double c0, double phi0, double psi0) const
+void DruckerPrager::setInitialStrength(InternalVariables q, double c0, double phi0, double psi0) const
 {
     q[initialCohesion] = q[cohesion] = c0;
     q[initialFrictionAngle] = q[frictionAngle] = phi0;
@@ -224,7 +223,7 @@ void DruckerPrager::setInitialStrength(double* q, double c0, double phi0, double
     q[equivalentPlasticStrain] = 0.0;
 }
 
-void DruckerPrager::applyParticleField(const std::string& name, double value, double* q) const
+void DruckerPrager::applyParticleField(const std::string& name, double value, InternalVariables q) const
 {
     double c0 = q[initialCohesion], phi0 = q[initialFrictionAngle], psi0 = q[initialDilationAngle];
     if (name == "cohesion") c0 = value;
@@ -237,7 +236,7 @@ void DruckerPrager::applyParticleField(const std::string& name, double value, do
     setInitialStrength(q, c0, phi0, psi0);
 }
 
-std::array<double, 3> DruckerPrager::strengthAt(const double* q, double epsBar) const
+std::array<double, 3> DruckerPrager::strengthAt(InternalVariables q, double epsBar) const
 {
     const double phi = evolve(q[initialFrictionAngle], par_.Hphi, par_.residualFrictionAngle, epsBar).value;
     const double psi = evolve(q[initialDilationAngle], par_.Hpsi, par_.residualDilationAngle, epsBar).value;
@@ -246,7 +245,7 @@ std::array<double, 3> DruckerPrager::strengthAt(const double* q, double epsBar) 
     return {evolve(q[initialCohesion], par_.Hc, par_.residualCohesion, epsBar).value, phi, std::min(psi, phi)};
 }
 
-double DruckerPrager::yieldFunction(const Eigen::Matrix3d& stress, const double* q) const
+double DruckerPrager::yieldFunction(const Eigen::Matrix3d& stress, InternalVariables q) const
 {
     const double p = stress.trace() / 3.0; // tension positive
     const Eigen::Matrix3d s = stress - p * Eigen::Matrix3d::Identity();
@@ -255,7 +254,7 @@ double DruckerPrager::yieldFunction(const Eigen::Matrix3d& stress, const double*
     return s.norm() - (coefficientA(phi, par_.beta) * c - coefficientB(phi, par_.beta) * p); // eq. 18
 }
 
-void DruckerPrager::integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, double* q) const
+void DruckerPrager::integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, InternalVariables q) const
 {
     // Elastic predictor, eq. 32.
     Eigen::Matrix3d trial = stress + 2.0 * mu_ * strainIncrement;
@@ -267,7 +266,7 @@ void DruckerPrager::integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Mat
 }
 
 void DruckerPrager::correct(const Eigen::Matrix3d& trial, double cN, double phiN, double psiN, Coefficients atN,
-                            Eigen::Matrix3d& stress, double* q) const
+                            Eigen::Matrix3d& stress, InternalVariables q) const
 {
     const double pTrial = trial.trace() / 3.0;
     const Eigen::Matrix3d sTrial = trial - pTrial * Eigen::Matrix3d::Identity();
@@ -350,28 +349,6 @@ Lanes squareRoot(Lanes x)
 #endif
     return x;
 }
-/// The lanes' q pointers, as integers (kept in a vector register: no round trip through memory).
-using Addresses = std::uint64_t __attribute__((vector_size(batchLanes * sizeof(std::uint64_t))));
-static_assert(sizeof(double*) == sizeof(std::uint64_t));
-/// Lane l = q[l][index].
-Lanes gather(Addresses q, int index)
-{
-#if defined(__AVX512F__)
-    static_assert(batchLanes == 8);
-    __m512i addresses;
-    std::memcpy(&addresses, &q, sizeof addresses);
-    // (The masked form: the plain _mm512_i64gather_pd trips GCC 12's -Wuninitialized in its own header.)
-    const __m512i at = _mm512_add_epi64(addresses, _mm512_set1_epi64(index * sizeof(double)));
-    const __m512d v = _mm512_mask_i64gather_pd(_mm512_setzero_pd(), 0xff, at, nullptr, 1);
-    Lanes r;
-    std::memcpy(&r, &v, sizeof r);
-    return r;
-#else
-    Lanes r;
-    for (int l = 0; l < batchLanes; ++l) r[l] = reinterpret_cast<const double*>(q[l])[index];
-    return r;
-#endif
-}
 /// evolve(x0, H, residual, epsBar).value, lane-wise, with the same expressions (bit-identical).
 Lanes evolved(Lanes x0, double H, double residual, Lanes epsBar)
 {
@@ -387,8 +364,8 @@ Lanes evolved(Lanes x0, double H, double residual, Lanes epsBar)
 }
 
 // All ConstitutiveModel::lanes (16) lanes of a batch as two vectors of eight, every operation
-// issued for both halves side by side: the halves' dependency chains (the gathers of q, the square
-// root, the divisions of the returns) overlap, where one vector of eight at a time waited on them
+// issued for both halves side by side: the halves' dependency chains (the square root, the divisions
+// of the returns) overlap, where one vector of eight at a time waited on them
 // (about one instruction a cycle). (A GCC vector of sixteen doubles instead was lowered to scalar
 // code in places: 3.2 ms a step instead of 1.8.)
 template <class V> struct Two {
@@ -438,7 +415,6 @@ Wide absolute(const Wide& x) { return {{absolute(x.h[0]), absolute(x.h[1])}}; }
 Wide select(const WideMask& m, const Wide& a, const Wide& b) { return {{select(m.h[0], a.h[0], b.h[0]), select(m.h[1], a.h[1], b.h[1])}}; }
 bool anyLane(const WideMask& m) { return anyLane(m.h[0] | m.h[1]); }
 Wide squareRoot(const Wide& x) { return {{squareRoot(x.h[0]), squareRoot(x.h[1])}}; }
-Wide gather(const Two<Addresses>& q, int index) { return {{gather(q.h[0], index), gather(q.h[1], index)}}; }
 Wide evolved(const Wide& x0, double H, double residual, const Wide& epsBar)
 {
     return {{evolved(x0.h[0], H, residual, epsBar.h[0]), evolved(x0.h[1], H, residual, epsBar.h[1])}};
@@ -450,26 +426,14 @@ void DruckerPrager::integrate(Batch& b) const
     constexpr int L = ConstitutiveModel::lanes;
     const int count = std::min(L, b.count);
     if (count <= 0) return;
-    // The q pointers of the lanes; padding lanes (past count) read the dictionary's initial state
-    // (paddingState_), so that all lanes compute something finite without reading their own pointers.
     static_assert(L == 16, "the lane indices below");
     const WideMask laneIndex = {{{0, 1, 2, 3, 4, 5, 6, 7}, {8, 9, 10, 11, 12, 13, 14, 15}}};
     const WideMask active = laneIndex < count;
-    Two<Addresses> qOf;
-    std::memcpy(&qOf, b.q, sizeof qOf);
-    for (int h = 0; h < 2; ++h)
-        qOf.h[h] = active.h[h] ? qOf.h[h] : Addresses{} + reinterpret_cast<std::uint64_t>(paddingState_.data());
-    // The solver stores the bonds' internal variables one after the other and calls this for
-    // consecutive bonds: fetch the next batch's variables now, so that their cache misses overlap
-    // with this batch's work. (A guess about the caller: a prefetch never faults; a wrong one only
-    // costs its bandwidth.)
-    {
-        const char* next = reinterpret_cast<const char*>(b.q[count - 1] + nVariables);
-        for (int line = 0; line < (L * nVariables * int(sizeof(double)) + 63) / 64 + 1; ++line)
-            __builtin_prefetch(next + 64 * line, 1);
-    }
-    const Wide c0 = gather(qOf, initialCohesion), phi0 = gather(qOf, initialFrictionAngle),
-                psi0 = gather(qOf, initialDilationAngle), epsBar = gather(qOf, equivalentPlasticStrain);
+    // The internal variables of all 16 lanes, row by row (lanes past count hold a copy of some
+    // bond's state: finite, never returned to the caller).
+    auto variableRow = [&b](int variable) { return b.q + static_cast<std::size_t>(variable) * b.qStride; };
+    const Wide c0 = loadWide(variableRow(initialCohesion)), phi0 = loadWide(variableRow(initialFrictionAngle)),
+               psi0 = loadWide(variableRow(initialDilationAngle)), epsBar = loadWide(variableRow(equivalentPlasticStrain));
 
     // strengthAt for every lane (the same expressions as evolve(): a bit-identical strength), and the
     // coefficients A, B of phi where phi is one of the two cached angles (what coefficients() does).
@@ -567,20 +531,10 @@ void DruckerPrager::integrate(Batch& b) const
     // get their c, phi, psi from correct(). (Stored even without hardening, where they do not
     // change: a solver may have set the initial values alone, by name, or restarted from a state
     // with other hardening moduli; skipping these stores saved about 1 % of a step.)
-    {
-        double eps[L], c[L], phi[L], psi[L];
-        store(select(returned, epsBar + sqrtTwoThirds * select(coneOk, dgamma, dgammaApex), epsBar), eps);
-        store(cN, c);
-        store(phiN, phi);
-        store(psiN, psi);
-        for (int l = 0; l < count; ++l) {
-            double* q = b.q[l];
-            q[equivalentPlasticStrain] = eps[l];
-            q[cohesion] = c[l];
-            q[frictionAngle] = phi[l];
-            q[dilationAngle] = psi[l];
-        }
-    }
+    store(select(returned, epsBar + sqrtTwoThirds * select(coneOk, dgamma, dgammaApex), epsBar), variableRow(equivalentPlasticStrain));
+    store(cN, variableRow(cohesion));
+    store(phiN, variableRow(frictionAngle));
+    store(psiN, variableRow(dilationAngle));
 
     // The remaining lanes (cut-off, hardening, or within the margins): the scalar integrate() from
     // its trial stress on, with the strength computed above (no second strengthAt, no second trigonometry).
@@ -591,13 +545,13 @@ void DruckerPrager::integrate(Batch& b) const
             // t holds this lane's trial stress, bit-identical to the scalar integrate()'s.
             Eigen::Matrix3d trial, sigma;
             for (int k = 0; k < 6; ++k) trial(row[k], col[k]) = trial(col[k], row[k]) = t[k][l];
-            correct(trial, cN[l], phiN[l], psiN[l], Coefficients{A[l], B[l]}, sigma, b.q[l]);
+            correct(trial, cN[l], phiN[l], psiN[l], Coefficients{A[l], B[l]}, sigma, b.variables(l));
             for (int k = 0; k < 6; ++k) b.stress[k][l] = sigma(row[k], col[k]); // symmetric: the scalar return keeps it so
         }
     }
 }
 
-double DruckerPrager::plasticReturn(const Eigen::Matrix3d& sTrial, double sNorm, double pTrial, const double* q,
+double DruckerPrager::plasticReturn(const Eigen::Matrix3d& sTrial, double sNorm, double pTrial, InternalVariables q,
                                     bool onCutoff, Eigen::Matrix3d& stress) const
 {
     // With d eps^p = dgamma (n + B(psi)/3 I) (eq. 24) the returned stress is

@@ -160,23 +160,22 @@ public:
     int nInternalVariables() const override { return nVariables; }
     std::vector<std::string> internalVariableNames() const override;
     /// The uniform initial strength of the dictionary, zero plastic strain.
-    void initialiseInternalVariables(double* q) const override;
+    void initialiseInternalVariables(InternalVariables q) const override;
     /// Override one bond's initial strength (c0 in Pa, angles in degrees) and reset its plastic state.
-    void setInitialStrength(double* q, double c0, double phi0Degrees, double psi0Degrees) const;
+    void setInitialStrength(InternalVariables q, double c0, double phi0Degrees, double psi0Degrees) const;
     /// Per-particle fields: cohesion (Pa), frictionAngle and dilationAngle (degrees) set the bond's
     /// initial strength; the other two initial values stay as they are.
     std::vector<std::string> particleFieldNames() const override { return {"cohesion", "frictionAngle", "dilationAngle"}; }
-    void applyParticleField(const std::string& name, double value, double* q) const override;
+    void applyParticleField(const std::string& name, double value, InternalVariables q) const override;
     /// Written per particle: equivalentPlasticStrain, and the current cohesion.
     std::vector<std::string> outputVariableNames() const override { return {"equivalentPlasticStrain", "cohesion"}; }
 
     /// Elastic predictor (eq. 32-33) and plastic corrector (eq. 34-36, exact backward Euler).
     /// (The using-declaration keeps any other overload of the base, e.g. a batched one, visible.)
     using ConstitutiveModel::integrate;
-    void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, double* q) const override;
+    void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, InternalVariables q) const override;
     /// The same update for up to `lanes` bonds (the vectorised 2D kernel), all 16 lanes at once as
-    /// two vectors of eight in SIMD registers (GCC vector extensions; AVX-512 gathers of the internal
-    /// variables where the target has them): the strength of each bond, the elastic predictor,
+    /// two vectors of eight in SIMD registers (GCC vector extensions): the strength of each bond, the elastic predictor,
     /// ||s_tr||, the yield / cut-off check and, without hardening (Hc = Hphi = Hpsi = 0), the
     /// closed-form return to the cone or to its apex, selected lane by lane. The other lanes
     /// (cut-off returns, any return with hardening, lanes within round-off of a surface) go through
@@ -186,15 +185,14 @@ public:
     /// hardening; cone and apex returns without hardening agree with it to round-off (about 1e-15
     /// of the stresses: the scalar Newton iteration stops at |f| <= 8 eps, and ||s|| is summed in
     /// another order). Trigonometry only for bonds whose friction angle differs from the
-    /// dictionary's phi0 and psi0 (a per-particle friction field, or softening of phi). Lanes past
-    /// `count` are never read through their q pointers, nor written. (It prefetches the memory that
-    /// follows the last lane's variables: the solver's next batch.)
+    /// dictionary's phi0 and psi0 (a per-particle friction field, or softening of phi). All 16 lanes'
+    /// variables are loaded and stored as rows (lanes past `count` included: the Batch contract).
     void integrate(Batch& batch) const override;
 
     /// Eq. 18 at the bond's current strength, strengthAt(q, q[equivalentPlasticStrain]).
-    double yieldFunction(const Eigen::Matrix3d& stress, const double* q) const;
+    double yieldFunction(const Eigen::Matrix3d& stress, InternalVariables q) const;
     /// The hardened (c, phi, psi) of a bond at equivalent plastic strain epsBar (angles in degrees).
-    std::array<double, 3> strengthAt(const double* q, double epsBar) const;
+    std::array<double, 3> strengthAt(InternalVariables q, double epsBar) const;
 
     /// A(x), B(x) of eq. 18-19 for an angle in radians.
     static double coefficientA(double angleRadians, double beta);
@@ -205,7 +203,7 @@ public:
 private:
     /// The return from the trial state (deviator sTrial of norm sNorm, mean stress pTrial) to the cone,
     /// to its apex, or (onCutoff) to the cone at p = tensionCutoff; returns the new epsBar.
-    double plasticReturn(const Eigen::Matrix3d& sTrial, double sNorm, double pTrial, const double* q, bool onCutoff,
+    double plasticReturn(const Eigen::Matrix3d& sTrial, double sNorm, double pTrial, InternalVariables q, bool onCutoff,
                          Eigen::Matrix3d& stress) const;
 
     struct Coefficients {
@@ -219,13 +217,11 @@ private:
     /// The batched update calls it for the lanes it leaves to the scalar code, with the strength it
     /// has already computed (bit-identical to strengthAt and coefficients).
     void correct(const Eigen::Matrix3d& trial, double cN, double phiN, double psiN, Coefficients atN,
-                 Eigen::Matrix3d& stress, double* q) const;
+                 Eigen::Matrix3d& stress, InternalVariables q) const;
 
     Parameters par_;
     Coefficients phi0Coefficients_{}, psi0Coefficients_{};
     double K_, mu_, lambda_;
-    /// What the batched update reads for lanes past `count` (the dictionary's initial state).
-    std::array<double, nVariables> paddingState_{};
 };
 
 } // namespace periSlide

@@ -25,7 +25,7 @@ namespace periSlide {
 
 template <int Dim>
 inline void hughesWingetUpdate(const Eigen::Matrix<double, Dim, Dim>& Fold, const Eigen::Matrix<double, Dim, Dim>& Fnew,
-                               const ConstitutiveModel& model, Eigen::Matrix3d& stress, double* q)
+                               const ConstitutiveModel& model, Eigen::Matrix3d& stress, InternalVariables q)
 {
     using Mat = Eigen::Matrix<double, Dim, Dim>;
     const Mat C = Fnew - Fold;                                       // eq. 39

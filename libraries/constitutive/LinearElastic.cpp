@@ -28,7 +28,7 @@ LinearElastic::LinearElastic(const Dictionary& d) : LinearElastic(positive(d, "r
     if (!(nu_ > -1 && nu_ < 0.5)) throw InputError(d.entry("nu").where, "'nu' must lie in (-1, 0.5)");
 }
 
-void LinearElastic::integrate(const Eigen::Matrix3d& gamma, Eigen::Matrix3d& stress, double* /*q*/) const
+void LinearElastic::integrate(const Eigen::Matrix3d& gamma, Eigen::Matrix3d& stress, InternalVariables /*q*/) const
 {
     // Eq. 43-44 with D^e isotropic: Delta sigma = lambda tr(gamma) I + 2 mu gamma.
     stress += 2.0 * mu_ * gamma;

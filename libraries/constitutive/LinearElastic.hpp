@@ -22,7 +22,7 @@ public:
     double bulkModulus() const override { return E_ / (3.0 * (1.0 - 2.0 * nu_)); }
     double shearModulus() const override { return mu_; }
 
-    void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, double* q) const override;
+    void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, InternalVariables q) const override;
     void integrate(Batch& batch) const override;
     std::string describe() const override;
 

@@ -465,7 +465,6 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
         }
     }
     if (variational) std::fill(ap, ap + D2 * fs, 0.0);
-    const int nq = state.nInternal;
     for (int k = 0; k < n; ++k) {
         const std::int64_t b = o + k;
         Mat F;
@@ -478,7 +477,7 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
         }
         Eigen::Matrix3d sigma = state.stressTensor(b);
         if (update) {
-            hughesWingetUpdate<Dim>(state.deformationGradient(b), F, *stressUpdate_, sigma, state.internal.data() + b * nq);
+            hughesWingetUpdate<Dim>(state.deformationGradient(b), F, *stressUpdate_, sigma, state.internalVariables(b));
             state.setStress(b, sigma);
             sigma = state.stressTensor(b);
         }
@@ -523,7 +522,8 @@ void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, 
     for (std::int64_t b = first; b < last; b += stressLanes) {
         // The stress and F rows of the batch after next, into L1: the update's loads of them were
         // its hottest instructions (the rows come from beyond L2; 3 % a step measured). Within the
-        // rows (each is nBonds + stressLanes long).
+        // rows (each is nBonds + stressLanes long). (Prefetching the internal variables' rows as
+        // well measured no faster.)
         const std::int64_t ahead = std::min<std::int64_t>(b + 2 * stressLanes, static_cast<std::int64_t>(state.stride) - stressLanes);
         for (int line = 0; line < stressLanes; line += 8) {
             for (const int k : inPlaneAndZz) __builtin_prefetch(state.stress.data() + k * state.stride + ahead + line, 1, 3);
@@ -592,21 +592,19 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
             Fn[k][c] = live[c] != 0.0 ? current : identity;
         }
     }
-    // Broken bonds go through the material with their internal variables in a scratch copy, so
-    // that nothing of theirs is updated; padding lanes' q are never read.
-    double brokenQ[stressLanes][maxInternalVariables];
-    double* const q0 = state.internal.data() + b0 * state.nInternal;
-    if (allLive) {
-#pragma omp simd
-        for (int c = 0; c < stressLanes; ++c) batch.q[c] = q0 + c * state.nInternal;
-    } else {
-        for (int c = 0; c < stressLanes; ++c) {
-            batch.q[c] = q0 + (c < count ? c : 0) * state.nInternal;
-            if (c < count && live[c] == 0.0) {
-                std::copy(batch.q[c], batch.q[c] + state.nInternal, brokenQ[c]);
-                batch.q[c] = brokenQ[c];
-            }
-        }
+    // The internal variables: the state's own rows where all lanes are intact bonds. Otherwise a
+    // copy, of which only the live lanes go back: a broken bond's variables must not change, and
+    // the lanes past `count` are the next particle's bonds (perhaps another thread's), here a copy
+    // of the first lane's state (the material reads and writes all lanes).
+    const int nq = state.nInternal;
+    double qCopy[maxInternalVariables * stressLanes];
+    batch.qStride = nq > 0 ? st : 0;
+    batch.q = nq > 0 ? state.internal.data() + b0 : nullptr;
+    if (!allLive && nq > 0) {
+        for (int k = 0; k < nq; ++k)
+            for (int c = 0; c < stressLanes; ++c) qCopy[k * stressLanes + c] = state.internal[k * st + b0 + (c < count ? c : 0)];
+        batch.q = qCopy;
+        batch.qStride = stressLanes;
     }
     int bad = 0;
     double badLane[stressLanes]; // det F <= 0 (the live lanes' F; the others have F = I)
@@ -673,6 +671,7 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
         }
         for (int k = 0; k < 4; ++k) state.F[fromSoA[k] * st + b] = Fn[k][c];
         for (const int k : inPlaneAndZz) state.stress[k * st + b] = batch.stress[k][c];
+        for (int k = 0; k < nq; ++k) state.internal[k * st + b] = qCopy[k * stressLanes + c];
     }
     return bad ? invertedLanes(badLane, count) : 0;
 }

@@ -36,8 +36,9 @@ class BondFailureCriterion {
 public:
     virtual ~BondFailureCriterion() = default;
     /// For the n bonds of one particle: reference lengths L, current lengths l, and the bonds'
-    /// internal variables (nInternal per bond, bond-major); sets breaks[k] = 1 for each bond that fails.
-    virtual void findBreakingBonds(int n, const double* L, const double* l, const double* internal, int nInternal,
+    /// internal variables (variable k of bond j at internal[k * internalStride + j]); sets
+    /// breaks[j] = 1 for each bond that fails.
+    virtual void findBreakingBonds(int n, const double* L, const double* l, const double* internal, std::size_t internalStride,
                                    std::uint8_t* breaks) const = 0;
     virtual std::string describe() const = 0;
 };

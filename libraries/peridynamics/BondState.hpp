@@ -1,6 +1,8 @@
 #pragma once
 // The per-bond state shared by the peridynamic models (BondAssociatedModel, ClassicCorrespondenceModel).
 
+#include "constitutive/InternalVariables.hpp"
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -9,16 +11,34 @@
 namespace periSlide {
 
 /// The per-bond state: Cauchy stress (plane strain keeps zz), the model's internal variables, the
-/// deformation gradient of the last step and the intact flag. Stress and F are stored component by
-/// component (structure of arrays, `stride` >= nBonds + lanes apart) so that the bonds of one
-/// particle, which are contiguous, load and store as vectors in the time loop.
+/// deformation gradient of the last step and the intact flag. Stress, F and the internal variables
+/// are stored component by component (structure of arrays, `stride` >= nBonds + lanes apart) so
+/// that the bonds of one particle, which are contiguous, load and store as vectors in the time loop.
 template <int Dim> struct BondState {
     std::vector<double> stress;        // stress[k * stride + b], k: xx xy xz yy yz zz
     std::vector<double> F;             // F[(i * Dim + j) * stride + b]
-    std::vector<double> internal;      // nInternal per bond, bond-major
+    std::vector<double> internal;      // internal[k * stride + b], k < nInternal
     std::vector<std::uint8_t> intact;  // 1 intact, 0 broken
     int nInternal = 0;
     std::size_t nBonds = 0, stride = 0;
+
+    InternalVariables internalVariables(std::size_t b) { return {internal.data() + b, stride}; }
+    double internalVariable(std::size_t b, int k) const { return internal[static_cast<std::size_t>(k) * stride + b]; }
+    /// The internal variables bond by bond (nInternal per bond, nBonds of them): the restart files'
+    /// order, which does not depend on the padding.
+    std::vector<double> internalByBond() const
+    {
+        std::vector<double> out(static_cast<std::size_t>(nInternal) * nBonds);
+        for (std::size_t b = 0; b < nBonds; ++b)
+            for (int k = 0; k < nInternal; ++k) out[b * nInternal + k] = internalVariable(b, k);
+        return out;
+    }
+    /// Sets them from that order (byBond.size() == nInternal * nBonds).
+    void setInternalByBond(const std::vector<double>& byBond)
+    {
+        for (std::size_t b = 0; b < nBonds; ++b)
+            for (int k = 0; k < nInternal; ++k) internal[static_cast<std::size_t>(k) * stride + b] = byBond[b * nInternal + k];
+    }
 
     Eigen::Matrix3d stressTensor(std::size_t b) const
     {

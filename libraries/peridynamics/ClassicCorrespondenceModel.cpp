@@ -75,7 +75,7 @@ void ClassicCorrespondenceModel<Dim>::runKernel(const std::vector<Vec>& x, BondS
             const std::int64_t o = families_.offsets[A], end = families_.offsets[A + 1];
             const Mat F = gradient_->compute(A, x); // eq. 5-6
             Eigen::Matrix3d sigma = state.stressTensor(o);
-            double* q = state.internal.data() + o * nq;
+            const InternalVariables q = state.internalVariables(o);
             if (update) {
                 hughesWingetUpdate<Dim>(state.deformationGradient(o), F, *stressUpdate_, sigma, q); // eq. 37-46
                 state.setStress(o, sigma);
@@ -86,7 +86,7 @@ void ClassicCorrespondenceModel<Dim>::runKernel(const std::vector<Vec>& x, BondS
                 state.setDeformationGradient(b, F);
                 if (!update || b == o) continue;
                 for (int k = 0; k < 6; ++k) state.stress[k * state.stride + b] = state.stress[k * state.stride + o];
-                std::copy(q, q + nq, state.internal.data() + b * nq);
+                for (int k = 0; k < nq; ++k) state.internalVariables(b)[k] = q[k];
             }
             if (!(F.determinant() > 0)) inverted = true;
             Mat cof;

@@ -36,7 +36,7 @@ public:
         }
     }
 
-    void findBreakingBonds(int n, const double* L, const double* l, const double*, int, std::uint8_t* breaks) const override
+    void findBreakingBonds(int n, const double* L, const double* l, const double*, std::size_t, std::uint8_t* breaks) const override
     {
         // s >= s0 (eq. 16) as l >= (1 + s0) L: no division.
         const double limit = 1.0 + s0_;

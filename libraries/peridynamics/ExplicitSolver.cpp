@@ -83,7 +83,7 @@ ExplicitSolver<Dim>::ExplicitSolver(const ParticleCloud& cloud, const Peridynami
 
 template <int Dim> void ExplicitSolver<Dim>::applyParticleFields(const ParticleFields& fields)
 {
-    applyParticlePropertyFields(fields, *material_, model_.families(), state_.bonds.nInternal, state_.bonds.internal);
+    applyParticlePropertyFields(fields, *material_, model_.families(), state_.bonds.stride, state_.bonds.internal);
 }
 
 template <int Dim> double ExplicitSolver<Dim>::cflTimeStep() const
@@ -354,7 +354,7 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
     for (const auto& variable : variables) {
         fields.emplace_back([&] {
             writeField(dir / variable,
-                       averageInternalVariable(variable, *material_, model_.families(), state_.bonds.nInternal,
+                       averageInternalVariable(variable, *material_, model_.families(), state_.bonds.stride,
                                                state_.bonds.internal, state_.bonds.intact),
                        opts);
         });
@@ -376,7 +376,7 @@ void ExplicitSolver<Dim>::writeRestart(const std::filesystem::path& dir, double 
     static const FieldWriteOptions bin{WriteFormat::binary, 17, "restart"};
     const auto& s = state_;
     std::vector<std::function<void()>> files;
-    files.emplace_back([&] { writeField(dir / "bondInternal", s.bonds.internal, bin); });
+    files.emplace_back([&] { writeField(dir / "bondInternal", s.bonds.internalByBond(), bin); });
     files.emplace_back([&] {
         std::vector<SymmTensor> stress(model_.nBonds());
         for (std::size_t b = 0; b < stress.size(); ++b)
@@ -462,11 +462,11 @@ template <int Dim> void ExplicitSolver<Dim>::readRestart(const std::filesystem::
                                                              " has an out-of-plane shear stress (xz or yz), impossible in plane strain");
         for (int k = 0; k < 6; ++k) s.bonds.stress[k * s.bonds.stride + b] = stress[b].component[k];
     }
-    auto internal = readField<double>(dir / "bondInternal");
+    const auto internal = readField<double>(dir / "bondInternal");
     const auto intact = readField<label>(dir / "bondIntact");
-    if (internal.size() != s.bonds.internal.size() || intact.size() != s.bonds.intact.size())
+    if (internal.size() != static_cast<std::size_t>(s.bonds.nInternal) * s.bonds.nBonds || intact.size() != s.bonds.intact.size())
         throw IOError(dir.string(), "restart state: bondInternal or bondIntact is of another size than this case's bonds");
-    s.bonds.internal = std::move(internal);
+    s.bonds.setInternalByBond(internal);
     for (std::size_t b = 0; b < intact.size(); ++b) s.bonds.intact[b] = static_cast<std::uint8_t>(intact[b]);
     const auto counters = readField<label>(dir / "counters");
     const auto scalars = readField<double>(dir / "scalars");

@@ -62,7 +62,6 @@ auto MaterialFailure<Dim>::apply(const std::vector<Vec>& x, BondState<Dim>& stat
     std::vector<std::size_t> queue;
     if (criterion_) {
         currentLength_.prepare();
-        const int nq = state.nInternal;
         // The criterion's verdict per bond (each thread writes its own particles' bonds only).
 #pragma omp parallel if (n >= parallelThreshold)
         {
@@ -72,7 +71,7 @@ auto MaterialFailure<Dim>::apply(const std::vector<Vec>& x, BondState<Dim>& stat
                 const std::int64_t o = fam.offsets[A];
                 const int m = fam.familySize(A);
                 for (int k = 0; k < m; ++k) l[k] = (x[fam.neighbours[o + k]] - x[A]).norm();
-                criterion_->findBreakingBonds(m, referenceLength_.data() + o, l, state.internal.data() + o * nq, nq,
+                criterion_->findBreakingBonds(m, referenceLength_.data() + o, l, state.internal.data() + o, state.stride,
                                               breaks_.data() + o);
             }
         }

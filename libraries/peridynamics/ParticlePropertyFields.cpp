@@ -49,29 +49,29 @@ ParticleFields readParticlePropertyFields(const Case& c, const ConstitutiveModel
 }
 
 void applyParticlePropertyFields(const ParticleFields& fields, const ConstitutiveModel& model, const Families& families,
-                                 int nInternal, std::vector<double>& internal)
+                                 std::size_t stride, std::vector<double>& internal)
 {
     for (const auto& [name, values] : fields)
         for (std::size_t a = 0; a < families.nParticles(); ++a)
             for (std::int64_t b = families.offsets[a]; b < families.offsets[a + 1]; ++b)
-                model.applyParticleField(name, values[a], internal.data() + b * nInternal);
+                model.applyParticleField(name, values[a], InternalVariables{internal.data() + b, stride});
 }
 
 std::vector<double> averageInternalVariable(const std::string& name, const ConstitutiveModel& model, const Families& families,
-                                            int nInternal, const std::vector<double>& internal,
+                                            std::size_t stride, const std::vector<double>& internal,
                                             const std::vector<std::uint8_t>& intact)
 {
     const auto names = model.internalVariableNames();
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) throw Error("the material model has no internal variable '" + name + "'");
-    const auto k = static_cast<std::int64_t>(it - names.begin());
+    const auto k = static_cast<std::size_t>(it - names.begin());
     std::vector<double> out(families.nParticles(), 0.0);
     for (std::size_t a = 0; a < out.size(); ++a) {
         double sum = 0;
         int n = 0;
         for (std::int64_t b = families.offsets[a]; b < families.offsets[a + 1]; ++b)
             if (intact[b]) {
-                sum += internal[b * nInternal + k];
+                sum += internal[k * stride + b];
                 ++n;
             }
         out[a] = n > 0 ? sum / n : 0.0;

@@ -22,13 +22,14 @@ using ParticleFields = std::map<std::string, std::vector<double>>;
 /// The fields in <case>/0/ that `model` takes per particle; reports each one (or its absence) to `log`.
 ParticleFields readParticlePropertyFields(const Case& c, const ConstitutiveModel& model, std::size_t nParticles, std::ostream& log);
 
-/// Set every bond's internal variables from its particle's field values.
+/// Set every bond's internal variables from its particle's field values (variable k of bond b at
+/// internal[k * stride + b], as in BondState).
 void applyParticlePropertyFields(const ParticleFields& fields, const ConstitutiveModel& model, const Families& families,
-                                 int nInternal, std::vector<double>& internal);
+                                 std::size_t stride, std::vector<double>& internal);
 
 /// The per-particle average over its intact bonds of the internal variable `name`.
 std::vector<double> averageInternalVariable(const std::string& name, const ConstitutiveModel& model, const Families& families,
-                                            int nInternal, const std::vector<double>& internal,
+                                            std::size_t stride, const std::vector<double>& internal,
                                             const std::vector<std::uint8_t>& intact);
 
 } // namespace periSlide

@@ -16,9 +16,9 @@
 //     10 eps from the exact return; the tolerance is 1e-12 of the stress scale (about 4500 eps): far
 //     below any modelling error (a missing K B(phi) B(psi) term in the return is off by ~1e-1), far
 //     above round-off. The strength variables (c, phi, psi and the initial values) stay bit-identical.
-// Also: lanes past `count` are never read through their q pointers nor written (the kernel points
-// them at lane 0's variables; here they are null or lane 0's), and elastic lanes follow Hooke's law
-// written from E and nu (Support.hpp), an outside check of the predictor itself.
+// Also: the lanes past `count` hold another bond's valid state (the Batch contract; here lane 0's
+// or the dictionary's) whatever the lanes below see, and elastic lanes follow Hooke's law written
+// from E and nu (Support.hpp), an outside check of the predictor itself.
 
 #include "Support.hpp"
 
@@ -132,22 +132,29 @@ struct Counts {
 };
 
 /// Runs one batch and its scalar reference; checks every lane; tallies what the reference did.
-void checkBatch(const DruckerPrager& m, bool hardening, std::vector<LaneInput> in, bool aliasPadding, Counts& counts,
+void checkBatch(const DruckerPrager& m, bool hardening, std::vector<LaneInput> in, bool paddingCopiesLaneZero, Counts& counts,
                 const std::string& what)
 {
     const int count = static_cast<int>(in.size());
     const int nq = m.nInternalVariables();
     ConstitutiveModel::Batch batch;
     batch.count = count;
-    std::vector<std::vector<double>> qBatch(count), qRef(count);
+    std::vector<std::vector<double>> qRef(count);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (int l = 0; l < L; ++l)
         for (int k = 0; k < 6; ++k) {
             batch.stress[k][l] = l < count ? in[l].stress(row[k], col[k]) : nan; // padding: garbage
             batch.strainIncrement[k][l] = l < count ? in[l].strain(row[k], col[k]) : nan;
         }
-    for (int l = 0; l < count; ++l) qBatch[l] = qRef[l] = in[l].q;
-    for (int l = 0; l < L; ++l) batch.q[l] = l < count ? qBatch[l].data() : (aliasPadding ? qBatch[0].data() : nullptr);
+    // The variables as the solver lays them out, row by row over all L lanes; the padding lanes
+    // hold a valid state (the Batch contract): lane 0's, or the dictionary's.
+    std::vector<double> qBatch(static_cast<std::size_t>(nq) * L);
+    const std::vector<double> fresh = freshState(m);
+    for (int l = 0; l < L; ++l)
+        for (int i = 0; i < nq; ++i) qBatch[i * L + l] = l < count ? in[l].q[i] : (paddingCopiesLaneZero ? in[0].q[i] : fresh[i]);
+    batch.q = qBatch.data();
+    batch.qStride = L;
+    for (int l = 0; l < count; ++l) qRef[l] = in[l].q;
 
     m.integrate(batch);
 
@@ -180,15 +187,15 @@ void checkBatch(const DruckerPrager& m, bool hardening, std::vector<LaneInput> i
         }
         if (elastic || hardening) {
             for (int k = 0; k < 6; ++k) EXPECT_EQ(got(row[k], col[k]), ref(row[k], col[k])) << where << ", component " << k;
-            for (int i = 0; i < nq; ++i) EXPECT_EQ(qBatch[l][i], qRef[l][i]) << where << ", variable " << i;
+            for (int i = 0; i < nq; ++i) EXPECT_EQ(qBatch[i * L + l], qRef[l][i]) << where << ", variable " << i;
         } else {
             const double tol = 1e-12 * stressScale; // see the head of this file
             EXPECT_LT((got - ref).cwiseAbs().maxCoeff(), tol) << where;
             for (int i = 0; i < nq; ++i) {
                 if (i == DruckerPrager::equivalentPlasticStrain)
-                    EXPECT_NEAR(qBatch[l][i], qRef[l][i], tol / twoMu + 1e-15 * qRef[l][i]) << where;
+                    EXPECT_NEAR(qBatch[i * L + l], qRef[l][i], tol / twoMu + 1e-15 * qRef[l][i]) << where;
                 else
-                    EXPECT_EQ(qBatch[l][i], qRef[l][i]) << where << ", variable " << i;
+                    EXPECT_EQ(qBatch[i * L + l], qRef[l][i]) << where << ", variable " << i;
             }
         }
     }
@@ -235,10 +242,15 @@ TEST(DruckerPragerBatch, PathsOfManyStepsStayWithTheScalarUpdate)
         const DruckerPrager m(nm.parameters);
         ConstitutiveModel::Batch batch;
         batch.count = L;
-        std::vector<std::vector<double>> qBatch(L, freshState(m)), qRef(L, freshState(m));
+        const int nq = m.nInternalVariables();
+        std::vector<std::vector<double>> qRef(L, freshState(m));
+        std::vector<double> qBatch(static_cast<std::size_t>(nq) * L);
+        for (int l = 0; l < L; ++l)
+            for (int i = 0; i < nq; ++i) qBatch[i * L + l] = qRef[l][i];
+        batch.q = qBatch.data();
+        batch.qStride = L;
         std::vector<Eigen::Matrix3d> ref(L, -5e4 * Eigen::Matrix3d::Identity());
         for (int l = 0; l < L; ++l) {
-            batch.q[l] = qBatch[l].data();
             for (int k = 0; k < 6; ++k) batch.stress[k][l] = ref[l](row[k], col[k]);
         }
         int plasticSteps = 0;
@@ -262,11 +274,11 @@ TEST(DruckerPragerBatch, PathsOfManyStepsStayWithTheScalarUpdate)
                 if (nm.hardening()) EXPECT_EQ(batch.stress[k][l], ref[l](row[k], col[k])) << nm.name << ", lane " << l;
                 else EXPECT_NEAR(batch.stress[k][l], ref[l](row[k], col[k]), 1e-11 * scale) << nm.name << ", lane " << l;
             }
-            for (int i = 0; i < m.nInternalVariables(); ++i) {
+            for (int i = 0; i < nq; ++i) {
                 if (nm.hardening() || i != DruckerPrager::equivalentPlasticStrain) {
-                    EXPECT_EQ(qBatch[l][i], qRef[l][i]) << nm.name << ", lane " << l << ", variable " << i;
+                    EXPECT_EQ(qBatch[i * L + l], qRef[l][i]) << nm.name << ", lane " << l << ", variable " << i;
                 } else {
-                    EXPECT_NEAR(qBatch[l][i], qRef[l][i], 1e-11 * (scale / (2 * m.shearModulus()) + qRef[l][i]))
+                    EXPECT_NEAR(qBatch[i * L + l], qRef[l][i], 1e-11 * (scale / (2 * m.shearModulus()) + qRef[l][i]))
                         << nm.name << ", lane " << l;
                 }
             }

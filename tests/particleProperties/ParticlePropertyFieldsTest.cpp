@@ -59,9 +59,9 @@ TEST(ParticlePropertyFields, EveryBondTakesItsParticlesValue)
     const int c0 = slot(s->model().material(), "initialCohesion");
     for (std::size_t a = 0; a < fam.nParticles(); ++a)
         for (std::int64_t k = fam.offsets[a]; k < fam.offsets[a + 1]; ++k)
-            ASSERT_EQ(bonds.internal[k * bonds.nInternal + c0], cohesion[a]) << "bond " << k << " of particle " << a;
+            ASSERT_EQ(bonds.internalVariable(k, c0), cohesion[a]) << "bond " << k << " of particle " << a;
     // The per-particle output averages its bonds: here all equal to the particle's value.
-    auto out = averageInternalVariable("cohesion", s->model().material(), fam, bonds.nInternal, bonds.internal, bonds.intact);
+    auto out = averageInternalVariable("cohesion", s->model().material(), fam, bonds.stride, bonds.internal, bonds.intact);
     for (std::size_t a = 0; a < out.size(); ++a) EXPECT_EQ(out[a], cohesion[a]);
 }
 

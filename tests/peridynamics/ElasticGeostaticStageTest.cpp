@@ -66,7 +66,7 @@ double largestPlasticStrain(const ExplicitSolver<2>& solver)
 {
     const auto& b = solver.state().bonds;
     double worst = 0;
-    for (std::size_t k = 0; k < b.nBonds; ++k) worst = std::max(worst, b.internal[k * b.nInternal + DruckerPrager::equivalentPlasticStrain]);
+    for (std::size_t k = 0; k < b.nBonds; ++k) worst = std::max(worst, b.internalVariable(k, DruckerPrager::equivalentPlasticStrain));
     return worst;
 }
 
@@ -106,9 +106,9 @@ TEST(ElasticGeostaticStage, MovesLikeTheElasticPartAndLeavesTheStrengthAlone)
     EXPECT_GT(largestPlasticStrain(*plastic), 1e-6);
     EXPECT_GT(plasticDifference, 1e-3 * largest);
     for (std::size_t k = 0; k < elasticOnly->state().bonds.nBonds; ++k) {
-        const double* q = elasticOnly->state().bonds.internal.data() + k * elasticOnly->state().bonds.nInternal;
-        ASSERT_EQ(q[DruckerPrager::initialFrictionAngle], 10.0);
-        ASSERT_EQ(q[DruckerPrager::initialCohesion], 0.0);
+        const auto& bonds = elasticOnly->state().bonds;
+        ASSERT_EQ(bonds.internalVariable(k, DruckerPrager::initialFrictionAngle), 10.0);
+        ASSERT_EQ(bonds.internalVariable(k, DruckerPrager::initialCohesion), 0.0);
     }
 
     // The next stage integrates with the full model again: the column now yields.

@@ -65,9 +65,8 @@ TEST(PlaneStrainKernel, AgreesWithTheScalarHughesWingetUpdate)
         for (int v = 0; v < sb.nInternal; ++v) {
             double size = 0, difference = 0;
             for (std::size_t k = 0; k < sb.nBonds; ++k) {
-                const std::size_t i = k * sb.nInternal + v;
-                size = std::max(size, std::abs(sb.internal[i]));
-                difference = std::max(difference, std::abs(sa.internal[i] - sb.internal[i]));
+                size = std::max(size, std::abs(sb.internalVariable(k, v)));
+                difference = std::max(difference, std::abs(sa.internalVariable(k, v) - sb.internalVariable(k, v)));
             }
             if (size > 0) worstQ = std::max(worstQ, difference / size);
         }
@@ -77,7 +76,7 @@ TEST(PlaneStrainKernel, AgreesWithTheScalarHughesWingetUpdate)
         if (druckerPrager) {                  // and the soil yields: the plastic returns are compared too
             double plastic = 0;
             for (std::size_t k = 0; k < sb.nBonds; ++k)
-                plastic = std::max(plastic, sb.internal[k * sb.nInternal + DruckerPrager::equivalentPlasticStrain]);
+                plastic = std::max(plastic, sb.internalVariable(k, DruckerPrager::equivalentPlasticStrain));
             EXPECT_GT(plastic, 1e-4);
         }
         EXPECT_LT(worst, 1e-9 * scale);       // round-off of two orders of the same operations, over 20 steps

@@ -83,7 +83,7 @@ template <int Dim> double yieldedShare(const ExplicitSolver<Dim>& solver)
     if (materialName == "linearElastic" || bonds.nBonds == 0) return -1;
     std::size_t n = 0;
     for (std::size_t b = 0; b < bonds.nBonds; ++b)
-        n += bonds.internal[b * bonds.nInternal + DruckerPrager::equivalentPlasticStrain] > 0 ? 1 : 0;
+        n += bonds.internalVariable(b, DruckerPrager::equivalentPlasticStrain) > 0 ? 1 : 0;
     return static_cast<double>(n) / static_cast<double>(bonds.nBonds);
 }
 
@@ -213,7 +213,7 @@ template <int Dim> void measure(const std::string& name, const ParticleCloud& cl
             const auto& bonds = solver.state().bonds;
             std::size_t yielding = 0;
             for (std::size_t b = 0; b < bonds.nBonds; ++b) {
-                const std::size_t i = b * bonds.nInternal + DruckerPrager::equivalentPlasticStrain;
+                const std::size_t i = DruckerPrager::equivalentPlasticStrain * bonds.stride + b;
                 yielding += bonds.internal[i] != before[i] ? 1 : 0;
             }
             std::cout << ", " << std::setprecision(3) << 100 * share << " % of bonds yielded, "
