@@ -3,7 +3,8 @@
 // force state integrates each bond with constitutive/HughesWinget.hpp instead. The stress update
 // does not depend on the force state, so over a few steps of a large non-affine motion (rotation
 // with random perturbations) both must give the same bond stresses and internal variables, for
-// linear elastic and Drucker-Prager soil.
+// linear elastic and Drucker-Prager soil, with all bonds intact and with some broken (whose stress
+// and internal variables must then not change at all: a broken bond carries nothing).
 
 #include "Lattice.hpp"
 
@@ -31,14 +32,27 @@ std::unique_ptr<ConstitutiveModel> material(bool druckerPrager)
 TEST(PlaneStrainKernel, AgreesWithTheScalarHughesWingetUpdate)
 {
     const auto cloud = test::squareLattice(12, 12, 0.5);
-    for (const bool druckerPrager : {false, true}) {
-        SCOPED_TRACE(druckerPrager ? "Drucker-Prager" : "linear elastic");
+    for (const bool druckerPrager : {false, true})
+    for (const bool someBroken : {false, true}) {
+        SCOPED_TRACE(std::string(druckerPrager ? "Drucker-Prager" : "linear elastic") + (someBroken ? ", some bonds broken" : ""));
         const auto soil = material(druckerPrager);
         PeridynamicProperties vectorised, scalar;
         vectorised.horizon = scalar.horizon = 1.5;
         scalar.forceState = PeridynamicProperties::ForceState::bondStress;
         BondAssociatedModel<2> a(cloud, vectorised, *soil), b(cloud, scalar, *soil);
         auto sa = a.initialState(), sb = b.initialState();
+        if (someBroken) {
+            // Every 5th bond and its reverse, so that the batches of the vectorised kernel mix
+            // broken and intact lanes; the reference (K_xi, pair blocks) rebuilt without them.
+            const auto& fam = a.families();
+            for (std::size_t k = 0; k < sa.nBonds; k += 5) sa.intact[k] = sa.intact[fam.reverse[k]] = 0;
+            sb.intact = sa.intact;
+            for (std::size_t A = 0; A < cloud.size(); ++A) {
+                ASSERT_TRUE(a.rebuildReference(A, sa.intact));
+                ASSERT_TRUE(b.rebuildReference(A, sb.intact));
+            }
+        }
+        const auto initial = sa;
         std::vector<Eigen::Vector2d> x(cloud.size());
         std::uint64_t seed = 11;
         for (int step = 1; step <= 20; ++step) {
@@ -81,5 +95,13 @@ TEST(PlaneStrainKernel, AgreesWithTheScalarHughesWingetUpdate)
         }
         EXPECT_LT(worst, 1e-9 * scale);       // round-off of two orders of the same operations, over 20 steps
         EXPECT_LT(worstQ, 1e-9);
+        std::size_t broken = 0;
+        for (std::size_t k = 0; k < sa.nBonds; ++k) {
+            if (sa.intact[k]) continue;
+            ++broken;
+            for (int c = 0; c < 6; ++c) ASSERT_EQ(sa.stress[c * sa.stride + k], initial.stress[c * initial.stride + k]) << "bond " << k;
+            for (int v = 0; v < sa.nInternal; ++v) ASSERT_EQ(sa.internalVariable(k, v), initial.internalVariable(k, v)) << "bond " << k;
+        }
+        EXPECT_EQ(broken > 0, someBroken);
     }
 }
