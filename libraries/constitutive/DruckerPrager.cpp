@@ -463,8 +463,8 @@ void DruckerPrager::integrate(Batch& b) const
     // Without hardening (Hc = Hphi = Hpsi = 0, the method paper's soil) the return to the cone is
     // done here too, in closed form (eq. 34-35: the scalar code's first Newton step, exact for a
     // linear residual); it equals the scalar return to round-off (that one stops at |f| <= 8 eps of
-    // the stresses involved), not to the bit. So is the return to the apex (its stress A c / B I is
-    // bit-identical; epsBar gets ||s_tr|| / 2 mu with ||s_tr|| summed in another order). Returns to the
+    // the stresses involved), not to the bit. So is the return to the apex (its stress A c / B I,
+    // and epsBar gets ||s_tr|| / 2 mu with ||s_tr|| summed in another order). Returns to the
     // cut-off, and every return with hardening, are the scalar code's.
     const double twoMu = 2.0 * mu_, lambda = lambda_, K = K_, cutoff = par_.tensionCutoff;
     const bool closedFormCone = par_.Hc == 0.0 && par_.Hphi == 0.0 && par_.Hpsi == 0.0;
@@ -480,7 +480,10 @@ void DruckerPrager::integrate(Batch& b) const
         t[5] += lambda * trace;
     }
     const Wide txx = t[0], txy = t[1], txz = t[2], tyy = t[3], tyz = t[4], tzz = t[5];
-    const Wide pl = (txx + tyy + tzz) / 3.0;
+    // (p by a multiplication: it only enters the decisions, which keep their margins, and the
+    // returned stresses, which agree with the scalar code to round-off; the elastic lanes' stress
+    // is the trial stress itself.)
+    const Wide pl = (txx + tyy + tzz) * (1.0 / 3.0);
     const Wide sxx = txx - pl, syy = tyy - pl, szz = tzz - pl;
     const Wide sN = squareRoot(sxx * sxx + syy * syy + szz * szz + 2.0 * (txy * txy + txz * txz + tyz * tyz));
 
@@ -501,19 +504,28 @@ void DruckerPrager::integrate(Batch& b) const
         const WideMask psiIsPhi0 = psiN == phiDict;
         const WideMask psiCached = psiIsPhi0 | (psiN == psiDict);
         const Wide Bpsi = select(psiIsPhi0, wideOf(atPhi0.B), wideOf(atPsi0.B));
-        dgammaApex = sN / twoMu;
+        dgammaApex = sN * (1.0 / twoMu);
         const Wide apexTerm = B * K * Bpsi * dgammaApex;
         const Wide rApex = sN - twoMu * dgammaApex - (Ac - B * (pl - K * Bpsi * dgammaApex));
-        dgamma = fTrial / (twoMu + B * K * Bpsi);
+        // The three quotients of the returns from one division (each a vector division whose
+        // latency and throughput the batch otherwise waits on): dgamma = f / d (eq. 34,
+        // d = 2 mu + K B(phi) B(psi)), the deviator's factor 1 - 2 mu dgamma / ||s|| (eq. 35) and
+        // the apex's p = A c / B, with 1 / (d ||s|| B) (||s|| and B replaced by 1 where zero:
+        // those lanes take neither return). A few roundings more than three divisions, far inside
+        // the agreement with the scalar returns asked of the batch (1e-12 of the stresses).
+        const Wide sNonZero = select(sN > 0.0, sN, wideOf(1.0)), BnonZero = select(B > 0.0, B, wideOf(1.0));
+        const Wide d = twoMu + B * K * Bpsi;
+        const Wide inverse = 1.0 / (d * sNonZero * BnonZero);
+        dgamma = fTrial * (sNonZero * BnonZero) * inverse;
         const Wide pReturned = pl - dgamma * K * Bpsi;
         const WideMask plastic = allLanes(closedFormCone) & psiCached & (fTrial - margin * scale > 0.0);
         const Wide apexMargin = margin * (scale + absolute(apexTerm));
         coneOk = plastic & (sN > 0.0) & (rApex + apexMargin < 0.0) &
                  (pReturned + margin * (diagonal + absolute(pReturned)) <= cutoff);
         // Beyond the apex (the scalar code's test r(dgamma_apex) > 0; B > 0 there): p = A c / B, s = 0.
-        const Wide pApex = Ac / select(B > 0.0, B, wideOf(1.0));
+        const Wide pApex = Ac * (d * sNonZero) * inverse;
         apexOk = plastic & (B > 0.0) & (rApex - apexMargin > 0.0) & (pApex + margin * absolute(pApex) <= cutoff);
-        const Wide factor = 1.0 - dgamma * twoMu / select(sN > 0.0, sN, wideOf(1.0)); // eq. 35
+        const Wide factor = 1.0 - fTrial * twoMu * BnonZero * inverse; // eq. 35
         // (The three are exclusive: f > 0 or not, beyond the apex or not.)
         const Wide zero = wideOf(0.0);
         store(select(coneOk, factor * sxx + pReturned, select(apexOk, pApex, txx)), b.stress[0]);
