@@ -614,19 +614,26 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
         const double Cxx = fxx - Fo[0][c], Cyx = fyx - Fo[1][c], Cxy = fxy - Fo[2][c], Cyy = fyy - Fo[3][c]; // eq. 39
         const double mxx = 0.5 * (fxx + Fo[0][c]), myx = 0.5 * (fyx + Fo[1][c]), mxy = 0.5 * (fxy + Fo[2][c]),
                      myy = 0.5 * (fyy + Fo[3][c]);                  // eq. 37-38
-        const double r = 1.0 / (mxx * myy - mxy * myx);
-        const double ixx = myy * r, ixy = -mxy * r, iyx = -myx * r, iyy = mxx * r;
-        const double Gxx = Cxx * ixx + Cxy * iyx, Gxy = Cxx * ixy + Cxy * iyy; // eq. 40
-        const double Gyx = Cyx * ixx + Cyy * iyx, Gyy = Cyx * ixy + Cyy * iyy;
-        batch.strainIncrement[0][c] = Gxx;                            // eq. 41
-        batch.strainIncrement[1][c] = 0.5 * (Gxy + Gyx);
+        // G = C F_mid^-1 = H / det with H = C adj(F_mid) (eq. 40), and w = h / det with
+        // h = (H_xy - H_yx) / 2 (eq. 42); then cos = 1 - (h^2/2) / s and sin = h det / s with
+        // s = det^2 + h^2/4 (eq. 46). The two quotients, 1 / det and 1 / s, from one division
+        // (they were two dependent ones, whose latency the batch waited on). Without motion
+        // (C = 0) the rotation is exactly the identity and the increment exactly zero.
+        const double det = mxx * myy - mxy * myx;
+        const double Hxx = Cxx * myy - Cxy * myx, Hxy = Cxy * mxx - Cxx * mxy;
+        const double Hyx = Cyx * myy - Cyy * myx, Hyy = Cyy * mxx - Cyx * mxy;
+        const double h = 0.5 * (Hxy - Hyx);
+        const double quarterH2 = 0.25 * h * h, det2 = det * det;
+        const double sum = det2 + quarterH2;
+        const double q = 1.0 / (det * sum);
+        const double r = sum * q; // 1 / det
+        batch.strainIncrement[0][c] = Hxx * r;                        // eq. 41
+        batch.strainIncrement[1][c] = 0.5 * (Hxy + Hyx) * r;
         batch.strainIncrement[2][c] = 0.0;
-        batch.strainIncrement[3][c] = Gyy;
+        batch.strainIncrement[3][c] = Hyy * r;
         batch.strainIncrement[4][c] = 0.0;
         batch.strainIncrement[5][c] = 0.0;
-        const double w = 0.5 * (Gxy - Gyx);                           // eq. 42
-        const double rd = 1.0 / (1.0 + 0.25 * w * w);
-        const double cs = (1.0 - 0.25 * w * w) * rd, sn = w * rd;     // eq. 46
+        const double cs = 1.0 - 2.0 * quarterH2 * (det * q), sn = h * det2 * q; // eq. 46
         const double sxx = batch.stress[0][c], sxy = batch.stress[1][c], sxz = batch.stress[2][c];
         const double syy = batch.stress[3][c], syz = batch.stress[4][c];
         batch.stress[0][c] = cs * cs * sxx + 2 * cs * sn * sxy + sn * sn * syy; // eq. 45
