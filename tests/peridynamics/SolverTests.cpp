@@ -264,7 +264,10 @@ TEST(Solver, TheThreadsParticleRangesJoinUpToAllParticles)
         }
         EXPECT_EQ(next, n) << threads << " threads";
     }
-    EXPECT_EQ(solver->model().threadParticles(0, 2).second % 32, 0u);
+    // (At a chunk boundary, or at n where one thread took every chunk: under load the other may
+    // get none, and 1200 is not a multiple of 32.)
+    const std::size_t split = solver->model().threadParticles(0, 2).second;
+    EXPECT_TRUE(split % 32 == 0 || split == n) << split;
     EXPECT_EQ(solver->model().threadParticles(1, 3), (std::pair<std::size_t, std::size_t>(12 * 32, 25 * 32)));
 }
 
