@@ -154,6 +154,8 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
     precomputed_ = properties.pairStorage == PS::precomputed ||
                    (properties.pairStorage == PS::automatic && bytes <= automaticPairLimitBytes);
 
+    inverseVolume_.resize(n);
+    for (std::size_t A = 0; A < n; ++A) inverseVolume_[A] = 1.0 / volume_[A];
     Kinv_.resize(nb);
     m_.resize(nb);
     alpha_.resize(nb + stressLanes);
@@ -689,7 +691,7 @@ template <int Dim> auto BondAssociatedModel<Dim>::forceDensity(std::size_t A) co
     if (properties_.forceState == PeridynamicProperties::ForceState::variational) {
         // f_A V_A = -d(energy)/dx_A = sum_B (t_A<xi_AB> - t_B<xi_BA>).
         for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b) sum += t_[b] - t_[families_.reverse[b]];
-        return sum / volume_[A];
+        return sum * inverseVolume_[A];
     }
     for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b)
         sum += (t_[b] - t_[families_.reverse[b]]) * bondVolume_[b]; // eq. 2

@@ -158,6 +158,7 @@ private:
     std::vector<Mat> Kinv_;               // per bond
     std::vector<Vec> m_;                  // force-state vector per bond (eq. 10 form)
     std::vector<double> alpha_;           // energy share of each bond, V_B / sum V (variational form)
+    std::vector<double> inverseVolume_;   // 1 / V_A per particle (the force gather multiplies)
     std::vector<std::uint8_t> intactRef_; // the flags the reference data were built with
     std::vector<std::int64_t> pairOffset_;  // per particle: start of its (possibly shared) block
     std::vector<std::size_t> blockOwner_;   // per particle: the particle whose block it uses
