@@ -524,12 +524,14 @@ void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, 
     for (std::int64_t b = first; b < last; b += stressLanes) {
         // The stress and F rows of the batch after next, into L1: the update's loads of them were
         // its hottest instructions (the rows come from beyond L2; 3 % a step measured). Within the
-        // rows (each is nBonds + stressLanes long). (Prefetching the internal variables' rows as
-        // well measured no faster.)
+        // rows (each is nBonds + stressLanes long). The energy shares alpha too (their load was the
+        // next hottest: the lanes and the chunk -3 % of their samples). (Prefetching the internal
+        // variables' rows as well, or 4 batches ahead, measured no faster.)
         const std::int64_t ahead = std::min<std::int64_t>(b + 2 * stressLanes, static_cast<std::int64_t>(state.stride) - stressLanes);
         for (int line = 0; line < stressLanes; line += 8) {
             for (const int k : inPlaneAndZz) __builtin_prefetch(state.stress.data() + k * state.stride + ahead + line, 1, 3);
             for (int k = 0; k < Dim * Dim; ++k) __builtin_prefetch(state.F.data() + k * state.stride + ahead + line, 1, 3);
+            __builtin_prefetch(alpha_.data() + ahead + line, 0, 3);
         }
         const std::uint32_t inverted = planeStrainLanes(b, static_cast<int>(std::min<std::int64_t>(stressLanes, last - b)),
                                                         Fnew + (b - first), chunkStride_, state, ap + (b - first), chunkStride_);
