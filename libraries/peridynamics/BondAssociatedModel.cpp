@@ -691,9 +691,16 @@ template <int Dim> auto BondAssociatedModel<Dim>::forceDensity(std::size_t A) co
 {
     Vec sum = Vec::Zero();
     if (properties_.forceState == PeridynamicProperties::ForceState::variational) {
-        // f_A V_A = -d(energy)/dx_A = sum_B (t_A<xi_AB> - t_B<xi_BA>).
-        for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b) sum += t_[b] - t_[families_.reverse[b]];
-        return sum * inverseVolume_[A];
+        // f_A V_A = -d(energy)/dx_A = sum_B (t_A<xi_AB> - t_B<xi_BA>), in four partial sums (one
+        // chain of additions waited on their latency), in a fixed order: the same bits for any
+        // number of threads.
+        const std::int64_t first = families_.offsets[A], last = families_.offsets[A + 1];
+        Vec partial[4] = {Vec::Zero(), Vec::Zero(), Vec::Zero(), Vec::Zero()};
+        std::int64_t b = first;
+        for (; b + 4 <= last; b += 4)
+            for (int k = 0; k < 4; ++k) partial[k] += t_[b + k] - t_[families_.reverse[b + k]];
+        for (int k = 0; b < last; ++b, ++k) partial[k] += t_[b] - t_[families_.reverse[b]];
+        return ((partial[0] + partial[1]) + (partial[2] + partial[3])) * inverseVolume_[A];
     }
     for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b)
         sum += (t_[b] - t_[families_.reverse[b]]) * bondVolume_[b]; // eq. 2
