@@ -24,11 +24,13 @@ void ConstitutiveModel::integrate(Batch& batch) const
     for (int c = 0; c < batch.count; ++c) {
         Eigen::Matrix3d gamma, sigma;
         for (int k = 0; k < 6; ++k) {
-            gamma(row[k], col[k]) = gamma(col[k], row[k]) = batch.strainIncrement[k][c];
-            sigma(row[k], col[k]) = sigma(col[k], row[k]) = batch.stress[k][c];
+            const bool outOfPlane = batch.planeStrain && (k == 2 || k == 4 || k == 5);
+            gamma(row[k], col[k]) = gamma(col[k], row[k]) = outOfPlane ? 0.0 : batch.strainIncrement[k][c];
+            sigma(row[k], col[k]) = sigma(col[k], row[k]) = outOfPlane && k != 5 ? 0.0 : batch.stress[k][c];
         }
         integrate(gamma, sigma, batch.variables(c));
-        for (int k = 0; k < 6; ++k) batch.stress[k][c] = 0.5 * (sigma(row[k], col[k]) + sigma(col[k], row[k]));
+        for (int k = 0; k < 6; ++k)
+            if (!(batch.planeStrain && (k == 2 || k == 4))) batch.stress[k][c] = 0.5 * (sigma(row[k], col[k]) + sigma(col[k], row[k]));
     }
 }
 

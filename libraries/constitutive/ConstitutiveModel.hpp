@@ -76,8 +76,13 @@ public:
     /// (16: the plane-strain kernel's stress update then works on two AVX-512 registers per value,
     /// two independent chains; DruckerPrager takes its batch as two vectors of 8 side by side.)
     static constexpr int lanes = 16;
+    /// With `planeStrain` the out-of-plane components are zero in every lane: the strain increments'
+    /// xz, yz and zz, and the stress's xz and yz, which the caller then need not fill, and which a
+    /// model must take as zero, neither reading nor writing those rows (plane strain: they start at
+    /// zero, and with zero xz, yz increments and a rotation about z nothing makes them otherwise).
     struct Batch {
         int count = 0;
+        bool planeStrain = false;
         double strainIncrement[6][lanes];
         double stress[6][lanes];
         double* q = nullptr; // (none for a model without internal variables)

@@ -423,6 +423,12 @@ Wide evolved(const Wide& x0, double H, double residual, const Wide& epsBar)
 
 void DruckerPrager::integrate(Batch& b) const
 {
+    if (b.planeStrain) integrateBatch<true>(b);
+    else integrateBatch<false>(b);
+}
+
+template <bool PlaneStrain> void DruckerPrager::integrateBatch(Batch& b) const
+{
     constexpr int L = ConstitutiveModel::lanes;
     const int count = std::min(L, b.count);
     if (count <= 0) return;
@@ -469,12 +475,24 @@ void DruckerPrager::integrate(Batch& b) const
     const double twoMu = 2.0 * mu_, lambda = lambda_, K = K_, cutoff = par_.tensionCutoff;
     const bool closedFormCone = par_.Hc == 0.0 && par_.Hphi == 0.0 && par_.Hpsi == 0.0;
     constexpr double margin = 1e-12;
-    // xx xy xz yy yz zz, as in the Batch.
+    // xx xy xz yy yz zz, as in the Batch. In plane strain the out-of-plane rows are zero (the Batch
+    // contract): the same values as from rows of zeros (x + 0 and 0 * 0 change no bit that matters)
+    // without their loads, products and stores.
+    auto isOutOfPlane = [](int k) { return PlaneStrain && (k == 2 || k == 4); };
+    const Wide zero = wideOf(0.0);
     Wide t[6];
     {
-        const Wide exx = loadWide(b.strainIncrement[0]), eyy = loadWide(b.strainIncrement[3]), ezz = loadWide(b.strainIncrement[5]);
+        const Wide exx = loadWide(b.strainIncrement[0]), eyy = loadWide(b.strainIncrement[3]);
+        const Wide ezz = PlaneStrain ? zero : loadWide(b.strainIncrement[5]);
         const Wide trace = exx + (eyy + ezz);
-        for (int k = 0; k < 6; ++k) t[k] = loadWide(b.stress[k]) + twoMu * loadWide(b.strainIncrement[k]);
+        for (int k = 0; k < 6; ++k) {
+            if (isOutOfPlane(k)) {
+                t[k] = zero;
+                continue;
+            }
+            const Wide increment = PlaneStrain && k == 5 ? zero : loadWide(b.strainIncrement[k]);
+            t[k] = loadWide(b.stress[k]) + twoMu * increment;
+        }
         t[0] += lambda * trace;
         t[3] += lambda * trace;
         t[5] += lambda * trace;
@@ -485,7 +503,8 @@ void DruckerPrager::integrate(Batch& b) const
     // is the trial stress itself.)
     const Wide pl = (txx + tyy + tzz) * (1.0 / 3.0);
     const Wide sxx = txx - pl, syy = tyy - pl, szz = tzz - pl;
-    const Wide sN = squareRoot(sxx * sxx + syy * syy + szz * szz + 2.0 * (txy * txy + txz * txz + tyz * tyz));
+    const Wide shears = PlaneStrain ? txy * txy : txy * txy + txz * txz + tyz * tyz;
+    const Wide sN = squareRoot(sxx * sxx + syy * syy + szz * szz + 2.0 * shears);
 
     const Wide diagonal = absolute(txx) + absolute(tyy) + absolute(tzz);
     const Wide Ac = A * cN, Bp = B * pl;
@@ -498,7 +517,8 @@ void DruckerPrager::integrate(Batch& b) const
     WideMask coneOk{}, apexOk{};
     Wide dgamma{}, dgammaApex{};
     if (!anyLane(~elasticOk & active)) {
-        for (int k = 0; k < 6; ++k) store(t[k], b.stress[k]);
+        for (int k = 0; k < 6; ++k)
+            if (!isOutOfPlane(k)) store(t[k], b.stress[k]);
     } else {
         // The closed-form cone return (psi's B from the cached coefficients, as coefficients() gives it).
         const WideMask psiIsPhi0 = psiN == phiDict;
@@ -527,13 +547,14 @@ void DruckerPrager::integrate(Batch& b) const
         apexOk = plastic & (B > 0.0) & (rApex - apexMargin > 0.0) & (pApex + margin * absolute(pApex) <= cutoff);
         const Wide factor = 1.0 - fTrial * twoMu * BnonZero * inverse; // eq. 35
         // (The three are exclusive: f > 0 or not, beyond the apex or not.)
-        const Wide zero = wideOf(0.0);
         store(select(coneOk, factor * sxx + pReturned, select(apexOk, pApex, txx)), b.stress[0]);
         store(select(coneOk, factor * syy + pReturned, select(apexOk, pApex, tyy)), b.stress[3]);
         store(select(coneOk, factor * szz + pReturned, select(apexOk, pApex, tzz)), b.stress[5]);
         store(select(coneOk, factor * txy, select(apexOk, zero, txy)), b.stress[1]);
-        store(select(coneOk, factor * txz, select(apexOk, zero, txz)), b.stress[2]);
-        store(select(coneOk, factor * tyz, select(apexOk, zero, tyz)), b.stress[4]);
+        if constexpr (!PlaneStrain) {
+            store(select(coneOk, factor * txz, select(apexOk, zero, txz)), b.stress[2]);
+            store(select(coneOk, factor * tyz, select(apexOk, zero, tyz)), b.stress[4]);
+        }
     }
     const WideMask returned = coneOk | apexOk;
     const WideMask scalarLane = ~(elasticOk | returned) & active; // (padding lanes: never)
@@ -558,7 +579,8 @@ void DruckerPrager::integrate(Batch& b) const
             Eigen::Matrix3d trial, sigma;
             for (int k = 0; k < 6; ++k) trial(row[k], col[k]) = trial(col[k], row[k]) = t[k][l];
             correct(trial, cN[l], phiN[l], psiN[l], Coefficients{A[l], B[l]}, sigma, b.variables(l));
-            for (int k = 0; k < 6; ++k) b.stress[k][l] = sigma(row[k], col[k]); // symmetric: the scalar return keeps it so
+            for (int k = 0; k < 6; ++k) // symmetric: the scalar return keeps it so
+                if (!isOutOfPlane(k)) b.stress[k][l] = sigma(row[k], col[k]);
         }
     }
 }

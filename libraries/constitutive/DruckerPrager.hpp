@@ -218,6 +218,8 @@ private:
     /// has already computed (bit-identical to strengthAt and coefficients).
     void correct(const Eigen::Matrix3d& trial, double cN, double phiN, double psiN, Coefficients atN,
                  Eigen::Matrix3d& stress, InternalVariables q) const;
+    /// integrate(Batch&), with or without the plane-strain batch's out-of-plane rows.
+    template <bool PlaneStrain> void integrateBatch(Batch& batch) const;
 
     Parameters par_;
     Coefficients phi0Coefficients_{}, psi0Coefficients_{};

@@ -37,7 +37,19 @@ void LinearElastic::integrate(const Eigen::Matrix3d& gamma, Eigen::Matrix3d& str
 
 void LinearElastic::integrate(Batch& b) const
 {
-    // The same update, all lanes at once (lanes past count hold padding and are ignored).
+    // The same update, all lanes at once (lanes past count hold padding and are ignored); in plane
+    // strain without the out-of-plane rows (zero).
+    if (b.planeStrain) {
+#pragma omp simd
+        for (int c = 0; c < lanes; ++c) {
+            const double trace = b.strainIncrement[0][c] + b.strainIncrement[3][c];
+            for (const int k : {0, 1, 3}) b.stress[k][c] += 2.0 * mu_ * b.strainIncrement[k][c];
+            b.stress[0][c] += lambda_ * trace;
+            b.stress[3][c] += lambda_ * trace;
+            b.stress[5][c] += lambda_ * trace;
+        }
+        return;
+    }
 #pragma omp simd
     for (int c = 0; c < lanes; ++c) {
         const double trace = b.strainIncrement[0][c] + b.strainIncrement[3][c] + b.strainIncrement[5][c];

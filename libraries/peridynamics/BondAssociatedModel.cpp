@@ -556,6 +556,7 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
     // (only in ap's padding, which nothing reads).
     ConstitutiveModel::Batch batch;
     batch.count = count;
+    batch.planeStrain = true; // its out-of-plane rows neither filled nor read back (see below)
     double Fn[4][stressLanes], Fo[4][stressLanes];
     const std::size_t st = state.stride;
     // Lanes that are updated: intact bonds (not padding, not broken). A double
@@ -577,11 +578,11 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
     // the state.
     // The out-of-plane shears sigma_xz, sigma_yz are zero in plane strain (they start at zero, and
     // with zero xz, yz strain increments and a rotation about z no update makes them anything
-    // else): neither read nor written here, which saves a sixth of the state's traffic.
+    // else): neither read nor written here, which saves a sixth of the state's traffic, nor in the
+    // batch (a plane-strain Batch: the material takes them, and the xz, yz, zz strain increments, as
+    // zero without their rows).
     // (Whole rows copied with memcpy: a loop of 16 here was peeled for alignment into scalar moves.)
     for (const int k : inPlaneAndZz) std::memcpy(batch.stress[k], state.stress.data() + k * st + b0, sizeof batch.stress[k]);
-#pragma omp simd
-    for (int c = 0; c < stressLanes; ++c) batch.stress[2][c] = batch.stress[4][c] = 0.0;
     // F(i, j) at (i * 2 + j) * stride: xx, xy, yx, yy; Fo/Fn use the order xx, yx, xy, yy (the new
     // F is (i * 2 + j) like the state). Lanes that are not live get F = I before and after: a zero
     // increment, so that the material computes something finite there.
@@ -631,20 +632,14 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
         const double sum = det2 + quarterH2;
         const double q = 1.0 / (det * sum);
         const double r = sum * q; // 1 / det
-        batch.strainIncrement[0][c] = Hxx * r;                        // eq. 41
+        batch.strainIncrement[0][c] = Hxx * r;                        // eq. 41 (xz, yz, zz: zero)
         batch.strainIncrement[1][c] = 0.5 * (Hxy + Hyx) * r;
-        batch.strainIncrement[2][c] = 0.0;
         batch.strainIncrement[3][c] = Hyy * r;
-        batch.strainIncrement[4][c] = 0.0;
-        batch.strainIncrement[5][c] = 0.0;
         const double cs = 1.0 - 2.0 * quarterH2 * (det * q), sn = h * det2 * q; // eq. 46
-        const double sxx = batch.stress[0][c], sxy = batch.stress[1][c], sxz = batch.stress[2][c];
-        const double syy = batch.stress[3][c], syz = batch.stress[4][c];
-        batch.stress[0][c] = cs * cs * sxx + 2 * cs * sn * sxy + sn * sn * syy; // eq. 45
+        const double sxx = batch.stress[0][c], sxy = batch.stress[1][c], syy = batch.stress[3][c];
+        batch.stress[0][c] = cs * cs * sxx + 2 * cs * sn * sxy + sn * sn * syy; // eq. 45 (zz unchanged; xz, yz zero)
         batch.stress[3][c] = sn * sn * sxx - 2 * cs * sn * sxy + cs * cs * syy;
         batch.stress[1][c] = (cs * cs - sn * sn) * sxy + cs * sn * (syy - sxx);
-        batch.stress[2][c] = cs * sxz + sn * syz;
-        batch.stress[4][c] = -sn * sxz + cs * syz;
         badLane[c] = (fxx * fyy - fxy * fyx > 0) ? 0.0 : 1.0;
         bad |= badLane[c] != 0.0 ? 1 : 0;
     }

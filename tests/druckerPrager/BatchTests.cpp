@@ -25,6 +25,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -132,19 +133,24 @@ struct Counts {
 };
 
 /// Runs one batch and its scalar reference; checks every lane; tallies what the reference did.
-void checkBatch(const DruckerPrager& m, bool hardening, std::vector<LaneInput> in, bool paddingCopiesLaneZero, Counts& counts,
-                const std::string& what)
+/// With `planeStrainBatch` (all lanes plane strain) the batch says so, and its out-of-plane rows
+/// hold NaN: they must be neither read (the results would be NaN) nor written.
+void checkBatch(const DruckerPrager& m, bool hardening, std::vector<LaneInput> in, bool paddingCopiesLaneZero,
+                bool planeStrainBatch, Counts& counts, const std::string& what)
 {
     const int count = static_cast<int>(in.size());
     const int nq = m.nInternalVariables();
     ConstitutiveModel::Batch batch;
     batch.count = count;
+    batch.planeStrain = planeStrainBatch;
     std::vector<std::vector<double>> qRef(count);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (int l = 0; l < L; ++l)
         for (int k = 0; k < 6; ++k) {
             batch.stress[k][l] = l < count ? in[l].stress(row[k], col[k]) : nan; // padding: garbage
             batch.strainIncrement[k][l] = l < count ? in[l].strain(row[k], col[k]) : nan;
+            if (planeStrainBatch && (k == 2 || k == 4 || k == 5)) batch.strainIncrement[k][l] = nan;
+            if (planeStrainBatch && (k == 2 || k == 4)) batch.stress[k][l] = nan;
         }
     // The variables as the solver lays them out, row by row over all L lanes; the padding lanes
     // hold a valid state (the Batch contract): lane 0's, or the dictionary's.
@@ -163,7 +169,13 @@ void checkBatch(const DruckerPrager& m, bool hardening, std::vector<LaneInput> i
         Eigen::Matrix3d ref = in[l].stress;
         m.integrate(in[l].strain, ref, qRef[l].data());
         Eigen::Matrix3d got;
-        for (int k = 0; k < 6; ++k) got(row[k], col[k]) = got(col[k], row[k]) = batch.stress[k][l];
+        for (int k = 0; k < 6; ++k) {
+            const bool outOfPlane = planeStrainBatch && (k == 2 || k == 4);
+            if (outOfPlane) {
+                EXPECT_TRUE(std::isnan(batch.stress[k][l])) << what << ": out-of-plane row " << k << " written";
+            }
+            got(row[k], col[k]) = got(col[k], row[k]) = outOfPlane ? 0.0 : batch.stress[k][l];
+        }
 
         // What the reference did.
         Eigen::Matrix3d trial = in[l].stress + fromVoigtStress(hookeStiffness(m.parameters().E, m.parameters().nu) *
@@ -215,8 +227,11 @@ TEST(DruckerPragerBatch, RandomBatchesAgreeWithTheScalarUpdateLaneByLane)
             const bool planeStrain = trial % 2 == 0;
             std::vector<LaneInput> in;
             for (int l = 0; l < count; ++l) in.push_back(randomLane(m, static_cast<Kind>(kindOf(rng)), planeStrain, rng));
-            checkBatch(m, nm.hardening(), in, trial % 3 == 0, counts,
-                       nm.name + ", batch " + std::to_string(trial) + (planeStrain ? " (plane strain)" : " (3D)"));
+            // Plane-strain lanes in a general batch, and in a plane-strain one (every other time).
+            const bool planeStrainBatch = planeStrain && trial % 4 == 0;
+            checkBatch(m, nm.hardening(), in, trial % 3 == 0, planeStrainBatch, counts,
+                       nm.name + ", batch " + std::to_string(trial) +
+                           (planeStrainBatch ? " (a plane-strain batch)" : planeStrain ? " (plane strain)" : " (3D)"));
         }
         // Every kind of step occurred (else the comparison above proves little).
         std::cout << "[ " << nm.name << " ] " << counts.lanes << " lanes: " << counts.elastic << " elastic, " << counts.cone
