@@ -1,6 +1,7 @@
 // Linear elasticity through the Hughes-Winget update, checked against closed forms: Hooke's law
 // for small strains, the plane-strain sigma_zz = nu (sigma_xx + sigma_yy), exact objectivity of a
-// finite rotation split into steps, the batch update equal to the per-bond one, and the registry.
+// finite rotation split into steps, the batch update equal to the per-bond one (and a plane-strain batch to Hooke's law, its
+// out-of-plane rows untouched), and the registry.
 
 #include "constitutive/HughesWinget.hpp"
 #include "constitutive/LinearElastic.hpp"
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 using namespace periSlide;
@@ -81,6 +83,39 @@ TEST(LinearElastic, BatchEqualsBondByBond)
     m.ConstitutiveModel::integrate(reference);
     for (int c = 0; c < batch.count; ++c)
         for (int k = 0; k < 6; ++k) EXPECT_NEAR(batch.stress[k][c], reference.stress[k][c], 1e-9 * 1e4);
+}
+
+TEST(LinearElastic, PlaneStrainBatchFollowsHookeWithoutTheOutOfPlaneRows)
+{
+    // A plane-strain batch (the 2D kernel's): the strain's xz, yz, zz rows and the stress's xz, yz
+    // rows hold NaN, which must be neither read nor written; the in-plane and zz stresses follow
+    // Hooke's law in plane strain, written here from E and nu: sigma += lambda tr(eps) I + 2 mu eps.
+    const double E = 1e7, nu = 0.3;
+    const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
+    const LinearElastic m(2000, E, nu);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    ConstitutiveModel::Batch batch;
+    batch.count = ConstitutiveModel::lanes;
+    batch.planeStrain = true;
+    for (int c = 0; c < batch.count; ++c)
+        for (int k = 0; k < 6; ++k) {
+            const bool outOfPlane = k == 2 || k == 4;
+            batch.strainIncrement[k][c] = outOfPlane || k == 5 ? nan : 1e-5 * std::sin(1.0 + c + 7 * k);
+            batch.stress[k][c] = outOfPlane ? nan : 1e4 * std::cos(2.0 + 3 * c + k);
+        }
+    ConstitutiveModel::Batch generic = batch;
+    const ConstitutiveModel::Batch before = batch;
+    m.integrate(batch);
+    m.ConstitutiveModel::integrate(generic); // the base class's bond-by-bond batch
+    for (const auto* b : {&batch, &generic})
+        for (int c = 0; c < batch.count; ++c) {
+            const double exx = before.strainIncrement[0][c], exy = before.strainIncrement[1][c], eyy = before.strainIncrement[3][c];
+            const double expected[6] = {before.stress[0][c] + lambda * (exx + eyy) + 2 * mu * exx, before.stress[1][c] + 2 * mu * exy, nan,
+                                        before.stress[3][c] + lambda * (exx + eyy) + 2 * mu * eyy, nan,
+                                        before.stress[5][c] + lambda * (exx + eyy)};
+            for (const int k : {0, 1, 3, 5}) EXPECT_NEAR(b->stress[k][c], expected[k], 1e-9 * 1e4) << "lane " << c << ", row " << k;
+            for (const int k : {2, 4}) EXPECT_TRUE(std::isnan(b->stress[k][c])) << "lane " << c << ", row " << k << " written";
+        }
 }
 
 TEST(ConstitutiveModelRegistry, ModelsByName)
