@@ -1,7 +1,7 @@
 // Linear elasticity through the Hughes-Winget update, checked against closed forms: Hooke's law
 // for small strains, the plane-strain sigma_zz = nu (sigma_xx + sigma_yy), exact objectivity of a
-// finite rotation split into steps, the batch update equal to the per-bond one (and a plane-strain batch to Hooke's law, its
-// out-of-plane rows untouched), and the registry.
+// finite rotation split into steps, the batch update equal to the per-bond one (and a plane-strain
+// batch to Hooke's law, its out-of-plane rows untouched), and the registry.
 
 #include "constitutive/HughesWinget.hpp"
 #include "constitutive/LinearElastic.hpp"
