@@ -342,7 +342,7 @@ Lanes squareRoot(Lanes x)
     static_assert(batchLanes == 8);
     __m512d r;
     std::memcpy(&r, &x, sizeof r);
-    r = _mm512_mask_sqrt_pd(r, 0xff, r); // (masked form: see gather())
+    r = _mm512_mask_sqrt_pd(r, 0xff, r); // (the masked form: the plain one trips GCC 12's -Wuninitialized in its own header)
     std::memcpy(&x, &r, sizeof r);
 #else
     for (int l = 0; l < batchLanes; ++l) x[l] = __builtin_sqrt(x[l]) ; // (scalar; -fno-math-errno not assumed)

@@ -582,7 +582,16 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
     // batch (a plane-strain Batch: the material takes them, and the xz, yz, zz strain increments, as
     // zero without their rows).
     // (Whole rows copied with memcpy: a loop of 16 here was peeled for alignment into scalar moves.)
-    for (const int k : inPlaneAndZz) std::memcpy(batch.stress[k], state.stress.data() + k * st + b0, sizeof batch.stress[k]);
+    // A partial batch reads only its own lanes of the state: the lanes past `count` may be another
+    // thread's bonds, being written meanwhile.
+    const bool full = count == stressLanes;
+    for (const int k : inPlaneAndZz) {
+        if (full) {
+            std::memcpy(batch.stress[k], state.stress.data() + k * st + b0, sizeof batch.stress[k]);
+        } else {
+            for (int c = 0; c < stressLanes; ++c) batch.stress[k][c] = c < count ? state.stress[k * st + b0 + c] : 0.0;
+        }
+    }
     // F(i, j) at (i * 2 + j) * stride: xx, xy, yx, yy; Fo/Fn use the order xx, yx, xy, yy (the new
     // F is (i * 2 + j) like the state). Lanes that are not live get F = I before and after: a zero
     // increment, so that the material computes something finite there.
@@ -590,11 +599,18 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
     for (int k = 0; k < 4; ++k) {
         const double* f = state.F.data() + fromSoA[k] * st + b0;
         const double identity = (k == 0 || k == 3) ? 1.0 : 0.0;
+        if (full) {
 #pragma omp simd
-        for (int c = 0; c < stressLanes; ++c) {
-            const double old = f[c], current = F[fromSoA[k] * fStride + c]; // loaded unconditionally: a select, not a branch
-            Fo[k][c] = live[c] != 0.0 ? old : identity;
-            Fn[k][c] = live[c] != 0.0 ? current : identity;
+            for (int c = 0; c < stressLanes; ++c) {
+                const double old = f[c], current = F[fromSoA[k] * fStride + c]; // loaded unconditionally: a select, not a branch
+                Fo[k][c] = live[c] != 0.0 ? old : identity;
+                Fn[k][c] = live[c] != 0.0 ? current : identity;
+            }
+        } else {
+            for (int c = 0; c < stressLanes; ++c) {
+                Fo[k][c] = live[c] != 0.0 ? f[c] : identity; // (live only below count)
+                Fn[k][c] = live[c] != 0.0 ? F[fromSoA[k] * fStride + c] : identity;
+            }
         }
     }
     // The internal variables: the state's own rows where all lanes are intact bonds. Otherwise a

@@ -115,7 +115,7 @@ private:
     static constexpr int groups = 1;
 #endif
     static constexpr int passLanes = groups * lanes;
-    static constexpr int maxInternalVariables = 16; // per bond, for the scratch copies of broken bonds
+    static constexpr int maxInternalVariables = 16; // per bond, for the copies of partial and broken batches
     // Rows padded to whole vectors (a pass takes as many of them as it reaches, up to `groups`).
     static int padded(int n) { return (n + lanes - 1) / lanes * lanes; }
     void computeShapeTensors(std::size_t A, const std::vector<std::uint8_t>& intact);

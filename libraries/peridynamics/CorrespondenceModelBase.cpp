@@ -25,8 +25,8 @@ template <int Dim> BondState<Dim> CorrespondenceModelBase<Dim>::initialState() c
     s.stride = nb + ConstitutiveModel::lanes; // room for a full vector of lanes past the last bond
     s.stress.assign(6 * s.stride, 0.0);
     s.internal.assign(static_cast<std::size_t>(s.nInternal) * s.stride, 0.0);
-    // (The padding past the last bond too: a batch of the stress update may read it, and every
-    // value there should be a valid state.)
+    // (The padding past the last bond too, defensively: no batch reads it, but every value there
+    // is then a valid state.)
     for (std::size_t b = 0; b < s.stride; ++b) material_.initialiseInternalVariables(s.internalVariables(b));
     s.F.assign(Dim * Dim * s.stride, 0.0);
     for (std::size_t b = 0; b < s.stride; ++b) s.setDeformationGradient(b, Mat::Identity());

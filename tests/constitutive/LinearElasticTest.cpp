@@ -87,13 +87,14 @@ TEST(LinearElastic, BatchEqualsBondByBond)
 
 TEST(LinearElastic, PlaneStrainBatchFollowsHookeWithoutTheOutOfPlaneRows)
 {
-    // A plane-strain batch (the 2D kernel's): the strain's xz, yz, zz rows and the stress's xz, yz
-    // rows hold NaN, which must be neither read nor written; the in-plane and zz stresses follow
-    // Hooke's law in plane strain, written here from E and nu: sigma += lambda tr(eps) I + 2 mu eps.
+    // A plane-strain batch (the 2D kernel's): the strain's xz, yz, zz rows hold NaN and the
+    // stress's xz, yz rows a finite sentinel, which must be neither read nor written; the in-plane
+    // and zz stresses follow Hooke's law in plane strain, written here from E and nu:
+    // sigma += lambda tr(eps) I + 2 mu eps.
     const double E = 1e7, nu = 0.3;
     const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
     const LinearElastic m(2000, E, nu);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double nan = std::numeric_limits<double>::quiet_NaN(), sentinel = 1234.5678;
     ConstitutiveModel::Batch batch;
     batch.count = ConstitutiveModel::lanes;
     batch.planeStrain = true;
@@ -101,7 +102,7 @@ TEST(LinearElastic, PlaneStrainBatchFollowsHookeWithoutTheOutOfPlaneRows)
         for (int k = 0; k < 6; ++k) {
             const bool outOfPlane = k == 2 || k == 4;
             batch.strainIncrement[k][c] = outOfPlane || k == 5 ? nan : 1e-5 * std::sin(1.0 + c + 7 * k);
-            batch.stress[k][c] = outOfPlane ? nan : 1e4 * std::cos(2.0 + 3 * c + k);
+            batch.stress[k][c] = outOfPlane ? sentinel : 1e4 * std::cos(2.0 + 3 * c + k);
         }
     ConstitutiveModel::Batch generic = batch;
     const ConstitutiveModel::Batch before = batch;
@@ -114,7 +115,7 @@ TEST(LinearElastic, PlaneStrainBatchFollowsHookeWithoutTheOutOfPlaneRows)
                                         before.stress[3][c] + lambda * (exx + eyy) + 2 * mu * eyy, nan,
                                         before.stress[5][c] + lambda * (exx + eyy)};
             for (const int k : {0, 1, 3, 5}) EXPECT_NEAR(b->stress[k][c], expected[k], 1e-9 * 1e4) << "lane " << c << ", row " << k;
-            for (const int k : {2, 4}) EXPECT_TRUE(std::isnan(b->stress[k][c])) << "lane " << c << ", row " << k << " written";
+            for (const int k : {2, 4}) EXPECT_EQ(b->stress[k][c], sentinel) << "lane " << c << ", row " << k << " written";
         }
 }
 

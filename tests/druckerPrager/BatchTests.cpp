@@ -134,7 +134,9 @@ struct Counts {
 
 /// Runs one batch and its scalar reference; checks every lane; tallies what the reference did.
 /// With `planeStrainBatch` (all lanes plane strain) the batch says so, and its out-of-plane rows
-/// hold NaN: they must be neither read (the results would be NaN) nor written.
+/// must be neither read nor written: the strain's hold NaN (read, they would make the results
+/// NaN), the stress's a finite sentinel (read, it would change the results; written, it would
+/// change).
 void checkBatch(const DruckerPrager& m, bool hardening, std::vector<LaneInput> in, bool paddingCopiesLaneZero,
                 bool planeStrainBatch, Counts& counts, const std::string& what)
 {
@@ -144,22 +146,24 @@ void checkBatch(const DruckerPrager& m, bool hardening, std::vector<LaneInput> i
     batch.count = count;
     batch.planeStrain = planeStrainBatch;
     std::vector<std::vector<double>> qRef(count);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double nan = std::numeric_limits<double>::quiet_NaN(), sentinel = 1234.5678;
     for (int l = 0; l < L; ++l)
         for (int k = 0; k < 6; ++k) {
             batch.stress[k][l] = l < count ? in[l].stress(row[k], col[k]) : nan; // padding: garbage
             batch.strainIncrement[k][l] = l < count ? in[l].strain(row[k], col[k]) : nan;
             if (planeStrainBatch && (k == 2 || k == 4 || k == 5)) batch.strainIncrement[k][l] = nan;
-            if (planeStrainBatch && (k == 2 || k == 4)) batch.stress[k][l] = nan;
+            if (planeStrainBatch && (k == 2 || k == 4)) batch.stress[k][l] = sentinel;
         }
-    // The variables as the solver lays them out, row by row over all L lanes; the padding lanes
-    // hold a valid state (the Batch contract): lane 0's, or the dictionary's.
-    std::vector<double> qBatch(static_cast<std::size_t>(nq) * L);
+    // The variables as the solver lays them out, row by row over all L lanes, the rows further
+    // apart than L (as the solver's are: its bond count and padding); the padding lanes hold a
+    // valid state (the Batch contract): lane 0's, or the dictionary's.
+    const std::size_t stride = L + 5;
+    std::vector<double> qBatch(nq * stride, std::numeric_limits<double>::quiet_NaN());
     const std::vector<double> fresh = freshState(m);
     for (int l = 0; l < L; ++l)
-        for (int i = 0; i < nq; ++i) qBatch[i * L + l] = l < count ? in[l].q[i] : (paddingCopiesLaneZero ? in[0].q[i] : fresh[i]);
+        for (int i = 0; i < nq; ++i) qBatch[i * stride + l] = l < count ? in[l].q[i] : (paddingCopiesLaneZero ? in[0].q[i] : fresh[i]);
     batch.q = qBatch.data();
-    batch.qStride = L;
+    batch.qStride = stride;
     for (int l = 0; l < count; ++l) qRef[l] = in[l].q;
 
     m.integrate(batch);
@@ -172,7 +176,7 @@ void checkBatch(const DruckerPrager& m, bool hardening, std::vector<LaneInput> i
         for (int k = 0; k < 6; ++k) {
             const bool outOfPlane = planeStrainBatch && (k == 2 || k == 4);
             if (outOfPlane) {
-                EXPECT_TRUE(std::isnan(batch.stress[k][l])) << what << ": out-of-plane row " << k << " written";
+                EXPECT_EQ(batch.stress[k][l], sentinel) << what << ": out-of-plane row " << k << " written";
             }
             got(row[k], col[k]) = got(col[k], row[k]) = outOfPlane ? 0.0 : batch.stress[k][l];
         }
@@ -199,15 +203,15 @@ void checkBatch(const DruckerPrager& m, bool hardening, std::vector<LaneInput> i
         }
         if (elastic || hardening) {
             for (int k = 0; k < 6; ++k) EXPECT_EQ(got(row[k], col[k]), ref(row[k], col[k])) << where << ", component " << k;
-            for (int i = 0; i < nq; ++i) EXPECT_EQ(qBatch[i * L + l], qRef[l][i]) << where << ", variable " << i;
+            for (int i = 0; i < nq; ++i) EXPECT_EQ(qBatch[i * stride + l], qRef[l][i]) << where << ", variable " << i;
         } else {
             const double tol = 1e-12 * stressScale; // see the head of this file
             EXPECT_LT((got - ref).cwiseAbs().maxCoeff(), tol) << where;
             for (int i = 0; i < nq; ++i) {
                 if (i == DruckerPrager::equivalentPlasticStrain)
-                    EXPECT_NEAR(qBatch[i * L + l], qRef[l][i], tol / twoMu + 1e-15 * qRef[l][i]) << where;
+                    EXPECT_NEAR(qBatch[i * stride + l], qRef[l][i], tol / twoMu + 1e-15 * qRef[l][i]) << where;
                 else
-                    EXPECT_EQ(qBatch[i * L + l], qRef[l][i]) << where << ", variable " << i;
+                    EXPECT_EQ(qBatch[i * stride + l], qRef[l][i]) << where << ", variable " << i;
             }
         }
     }

@@ -7,6 +7,7 @@
 #include "RestartSupport.hpp"
 
 #include "TemporaryDirectory.hpp"
+#include "constitutive/DruckerPrager.hpp"
 #include "constitutive/LinearElastic.hpp"
 #include "core/Error.hpp"
 #include "core/Field.hpp"
@@ -340,6 +341,37 @@ TEST(Solver, ARestartForOtherReferenceParticlesIsRefused)
     } catch (const IOError& e) {
         EXPECT_NE(std::string(e.what()).find("no referenceFingerprint"), std::string::npos) << e.what();
     }
+}
+
+TEST(Solver, TheRestartKeepsTheInternalVariablesBondByBond)
+{
+    // The solver keeps the internal variables variable by variable; bondInternal keeps them bond by
+    // bond (nInternal per bond, as restarts written before that change), whatever the padding:
+    // value k of bond b at b * nInternal + k, and read back into the same places.
+    test::TemporaryDirectory dir;
+    const ParticleCloud cloud = test::squareLattice(30, 10, 0.5);
+    auto soil = [&] {
+        return std::make_unique<ExplicitSolver<2>>(cloud, props(cloud.dx), std::make_unique<DruckerPrager>(Dictionary::parse(
+            "model DruckerPrager; rho 2000; E 2e7; nu 0.3; cohesion 5e3; frictionAngle 30; dilationAngle 0; beta 1;")),
+            Eigen::Vector2d::Zero());
+    };
+    auto writer = soil();
+    auto& bonds = writer->state().bonds;
+    const int nq = bonds.nInternal;
+    ASSERT_EQ(nq, DruckerPrager::nVariables);
+    for (std::size_t b = 0; b < bonds.nBonds; ++b)
+        for (int k = 0; k < nq; ++k) bonds.internalVariables(b)[k] = 1000.0 * static_cast<double>(b) + k;
+    const auto restart = dir.path() / "restart";
+    writer->writeRestart(restart, 0.0);
+    const auto file = readField<double>(restart / "bondInternal");
+    ASSERT_EQ(file.size(), bonds.nBonds * nq);
+    for (std::size_t b = 0; b < bonds.nBonds; ++b)
+        for (int k = 0; k < nq; ++k) ASSERT_EQ(file[b * nq + k], 1000.0 * static_cast<double>(b) + k) << "bond " << b << ", variable " << k;
+    auto reader = soil();
+    reader->readRestart(restart);
+    for (std::size_t b = 0; b < bonds.nBonds; ++b)
+        for (int k = 0; k < nq; ++k)
+            ASSERT_EQ(reader->state().bonds.internalVariable(b, k), 1000.0 * static_cast<double>(b) + k) << "bond " << b << ", variable " << k;
 }
 
 TEST(Solver, ARestartThatFailsToBeWrittenIsNotMarkedComplete)
