@@ -461,7 +461,7 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
     if constexpr (Dim == 2) {
         if (update && variational) {
             for (int k = 0; k < n; k += stressLanes)
-                if (planeStrainLanes(o + k, std::min(stressLanes, n - k), Fnew + k, fs, state, ap + k, fs) != 0) inverted = true;
+                if (planeStrainBatch(o + k, std::min(stressLanes, n - k), Fnew + k, fs, state, ap + k, fs) != 0) inverted = true;
             forceStatesFromStress(A, block, ap, fs);
             return;
         }
@@ -533,7 +533,7 @@ void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, 
             for (int k = 0; k < Dim * Dim; ++k) __builtin_prefetch(state.F.data() + k * state.stride + ahead + line, 1, 3);
             __builtin_prefetch(alpha_.data() + ahead + line, 0, 3);
         }
-        const std::uint32_t inverted = planeStrainLanes(b, static_cast<int>(std::min<std::int64_t>(stressLanes, last - b)),
+        const std::uint32_t inverted = planeStrainBatch(b, static_cast<int>(std::min<std::int64_t>(stressLanes, last - b)),
                                                         Fnew + (b - first), chunkStride_, state, ap + (b - first), chunkStride_);
         // The particles of the lanes that inverted (rare): the bond's owner.
         for (int c = 0; inverted != 0 && c < stressLanes; ++c) {
@@ -547,8 +547,25 @@ void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, 
 }
 
 template <int Dim>
-std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, const double* F, std::size_t fStride,
+std::uint32_t BondAssociatedModel<Dim>::planeStrainBatch(std::int64_t b0, int count, const double* F, std::size_t fStride,
                                                          BondState<Dim>& state, double* ap, std::size_t apStride) const
+{
+    const std::size_t st = state.stride;
+    if (count == stressLanes) return planeStrainLanes(b0, count, F, fStride, state, ap, apStride, state.stress.data() + b0, state.F.data() + b0, st);
+    // A partial batch reads its own lanes only, through a copy: the lanes past `count` may be
+    // another thread's bonds, written meanwhile. (Rows 0-5 the stress, 6-9 F, as in the state.)
+    double own[10][stressLanes] = {};
+    for (const int k : inPlaneAndZz)
+        for (int c = 0; c < count; ++c) own[k][c] = state.stress[k * st + b0 + c];
+    for (int k = 0; k < 4; ++k)
+        for (int c = 0; c < count; ++c) own[6 + k][c] = state.F[k * st + b0 + c];
+    return planeStrainLanes(b0, count, F, fStride, state, ap, apStride, own[0], own[6], stressLanes);
+}
+
+template <int Dim>
+std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, const double* F, std::size_t fStride,
+                                                         BondState<Dim>& state, double* ap, std::size_t apStride,
+                                                         const double* stressIn, const double* fIn, std::size_t inStride) const
 {
     // The Hughes-Winget update (eq. 37-46, as in constitutive/HughesWinget.hpp) and P = sigma cof F
     // for `stressLanes` consecutive bonds at once, structure of arrays, so that it vectorises; then
@@ -582,35 +599,19 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
     // batch (a plane-strain Batch: the material takes them, and the xz, yz, zz strain increments, as
     // zero without their rows).
     // (Whole rows copied with memcpy: a loop of 16 here was peeled for alignment into scalar moves.)
-    // A partial batch reads only its own lanes of the state: the lanes past `count` may be another
-    // thread's bonds, being written meanwhile.
-    const bool full = count == stressLanes;
-    for (const int k : inPlaneAndZz) {
-        if (full) {
-            std::memcpy(batch.stress[k], state.stress.data() + k * st + b0, sizeof batch.stress[k]);
-        } else {
-            for (int c = 0; c < stressLanes; ++c) batch.stress[k][c] = c < count ? state.stress[k * st + b0 + c] : 0.0;
-        }
-    }
+    for (const int k : inPlaneAndZz) std::memcpy(batch.stress[k], stressIn + k * inStride, sizeof batch.stress[k]);
     // F(i, j) at (i * 2 + j) * stride: xx, xy, yx, yy; Fo/Fn use the order xx, yx, xy, yy (the new
     // F is (i * 2 + j) like the state). Lanes that are not live get F = I before and after: a zero
     // increment, so that the material computes something finite there.
     static constexpr int fromSoA[4] = {0, 2, 1, 3};
     for (int k = 0; k < 4; ++k) {
-        const double* f = state.F.data() + fromSoA[k] * st + b0;
+        const double* f = fIn + fromSoA[k] * inStride;
         const double identity = (k == 0 || k == 3) ? 1.0 : 0.0;
-        if (full) {
 #pragma omp simd
-            for (int c = 0; c < stressLanes; ++c) {
-                const double old = f[c], current = F[fromSoA[k] * fStride + c]; // loaded unconditionally: a select, not a branch
-                Fo[k][c] = live[c] != 0.0 ? old : identity;
-                Fn[k][c] = live[c] != 0.0 ? current : identity;
-            }
-        } else {
-            for (int c = 0; c < stressLanes; ++c) {
-                Fo[k][c] = live[c] != 0.0 ? f[c] : identity; // (live only below count)
-                Fn[k][c] = live[c] != 0.0 ? F[fromSoA[k] * fStride + c] : identity;
-            }
+        for (int c = 0; c < stressLanes; ++c) {
+            const double old = f[c], current = F[fromSoA[k] * fStride + c]; // loaded unconditionally: a select, not a branch
+            Fo[k][c] = live[c] != 0.0 ? old : identity;
+            Fn[k][c] = live[c] != 0.0 ? current : identity;
         }
     }
     // The internal variables: the state's own rows where all lanes are intact bonds. Otherwise a

@@ -142,8 +142,14 @@ private:
     // F at F[ij * fStride + c], alpha P into ap[ij * apStride + c] (all stressLanes lanes of each
     // row: the rows need room for them); returns the lanes (bit c: bond
     // b0 + c) of intact bonds with det F_xi <= 0.
-    std::uint32_t planeStrainLanes(std::int64_t b0, int count, const double* F, std::size_t fStride, BondState<Dim>& state,
+    std::uint32_t planeStrainBatch(std::int64_t b0, int count, const double* F, std::size_t fStride, BondState<Dim>& state,
                                    double* ap, std::size_t apStride) const;
+    // The update itself, with the batch's stress and F before it in rows inStride apart at stressIn
+    // (xx xy xz yy yz zz) and fIn (as the state's F): the state's own rows for a full batch, a copy
+    // of its lanes for a partial one (planeStrainBatch).
+    std::uint32_t planeStrainLanes(std::int64_t b0, int count, const double* F, std::size_t fStride, BondState<Dim>& state,
+                                   double* ap, std::size_t apStride, const double* stressIn, const double* fIn,
+                                   std::size_t inStride) const;
     // Computes F_xi (and with `update` the stresses) and the force states; collects the particles
     // with an inverted bond into invertedParticles_.
     void runKernel(const std::vector<Vec>& x, BondState<Dim>& state, bool update);
