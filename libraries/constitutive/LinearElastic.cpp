@@ -40,12 +40,14 @@ void LinearElastic::integrate(Batch& b) const
     // The same update, all lanes at once (lanes past count hold padding and are ignored); in plane
     // strain without the out-of-plane rows (zero).
     if (b.planeStrain) {
+        // (Written out: a loop over the rows {0, 1, 3} inside this one did not vectorise.)
 #pragma omp simd
         for (int c = 0; c < lanes; ++c) {
-            const double trace = b.strainIncrement[0][c] + b.strainIncrement[3][c];
-            for (const int k : {0, 1, 3}) b.stress[k][c] += 2.0 * mu_ * b.strainIncrement[k][c];
-            b.stress[0][c] += lambda_ * trace;
-            b.stress[3][c] += lambda_ * trace;
+            const double exx = b.strainIncrement[0][c], exy = b.strainIncrement[1][c], eyy = b.strainIncrement[3][c];
+            const double trace = exx + eyy;
+            b.stress[0][c] = (b.stress[0][c] + 2.0 * mu_ * exx) + lambda_ * trace;
+            b.stress[1][c] += 2.0 * mu_ * exy;
+            b.stress[3][c] = (b.stress[3][c] + 2.0 * mu_ * eyy) + lambda_ * trace;
             b.stress[5][c] += lambda_ * trace;
         }
         return;
