@@ -551,7 +551,8 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainBatch(std::int64_t b0, int co
                                                          BondState<Dim>& state, double* ap, std::size_t apStride) const
 {
     const std::size_t st = state.stride;
-    if (count == stressLanes) return planeStrainLanes(b0, count, F, fStride, state, ap, apStride, state.stress.data() + b0, state.F.data() + b0, st);
+    if (count == stressLanes)
+        return planeStrainLanes(b0, count, F, fStride, state, ap, apStride, state.stress.data() + b0, state.F.data() + b0, st);
     // A partial batch reads its own lanes only, through a copy: the lanes past `count` may be
     // another thread's bonds, written meanwhile. (Rows 0-5 the stress, 6-9 F, as in the state.)
     double own[10][stressLanes] = {};
