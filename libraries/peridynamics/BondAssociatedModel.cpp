@@ -702,7 +702,6 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
 
 template <int Dim> auto BondAssociatedModel<Dim>::forceDensity(std::size_t A) const -> Vec
 {
-    Vec sum = Vec::Zero();
     if (properties_.forceState == PeridynamicProperties::ForceState::variational) {
         // f_A V_A = -d(energy)/dx_A = sum_B (t_A<xi_AB> - t_B<xi_BA>), in four partial sums (one
         // chain of additions waited on their latency), in a fixed order: the same bits for any
@@ -715,6 +714,7 @@ template <int Dim> auto BondAssociatedModel<Dim>::forceDensity(std::size_t A) co
         for (int k = 0; b < last; ++b, ++k) partial[k] += t_[b] - t_[families_.reverse[b]];
         return ((partial[0] + partial[1]) + (partial[2] + partial[3])) * inverseVolume_[A];
     }
+    Vec sum = Vec::Zero();
     for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b)
         sum += (t_[b] - t_[families_.reverse[b]]) * bondVolume_[b]; // eq. 2
     return sum;

@@ -69,7 +69,6 @@ ExplicitSolver<Dim>::ExplicitSolver(const ParticleCloud& cloud, const Peridynami
       model_(*modelStorage_)
 {
     rho_ = material_->density();
-    inverseRho_ = 1.0 / rho_;
     dx_ = cloud.dx > 0 ? cloud.dx : properties.horizon / properties.horizonFactor;
     const auto [lo, hi] = cloud.boundingBox();
     height_ = hi[Dim - 1] - lo[Dim - 1] + dx_;
@@ -138,7 +137,8 @@ template <int Dim> auto ExplicitSolver<Dim>::bodyAcceleration(const StageSetting
 template <int Dim> void ExplicitSolver<Dim>::initialiseAccelerations(const Vec& body)
 {
     model_.forcesFromStress(state_.x, state_.bonds, force_);
-    for (std::size_t i = 0; i < force_.size(); ++i) state_.a[i] = force_[i] * inverseRho_ + body; // the damping force enters in step()
+    const double inverseRho = 1.0 / rho_; // as step() does: the same bits
+    for (std::size_t i = 0; i < force_.size(); ++i) state_.a[i] = force_[i] * inverseRho + body; // the damping force enters in step()
 }
 
 template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec& body)
@@ -164,9 +164,9 @@ template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec
     }
     // Forces gathered per particle, second half kick (damping implicit in v_n+1), constraints.
     // (Reciprocals: a division per particle and component was about 1 % of a step.)
-    const double inverseDenominator = 1.0 / (1.0 + 0.5 * c * dt);
+    const double inverseRho = 1.0 / rho_, inverseDenominator = 1.0 / (1.0 + 0.5 * c * dt);
     forEachParticleOnItsThread(model_, [&](std::size_t i) {
-        s.a[i] = model_.forceDensity(i) * inverseRho_ + body;
+        s.a[i] = model_.forceDensity(i) * inverseRho + body;
         s.v[i] = (s.v[i] + 0.5 * dt * s.a[i]) * inverseDenominator;
         boundaryConditions.applyTo(i, s.v[i]);
     });

@@ -96,7 +96,7 @@ private:
     PeridynamicModel<Dim>& model_;
     SolverState<Dim> state_;
     std::vector<Vec> force_;
-    double rho_ = 0, inverseRho_ = 0, dx_ = 0, height_ = 0;
+    double rho_ = 0, dx_ = 0, height_ = 0;
     std::string referenceFingerprint_; // of the reference positions and volumes, for the restarts
     std::int64_t firstFailure_ = -1;  // the first particle to fail in this run (announced once in the log)
     bool failureAnnounced_ = false;
