@@ -299,8 +299,9 @@ template <int Dim> void BondAssociatedModel<Dim>::buildPairBlock(std::size_t A, 
     // wT[k2 * nPad + k] = W(xi_k, xi_k2) = omega_xi_k(xi_k, xi_k2) V_k2 (eq. 12, 14): for fixed k2
     // contiguous over the bonds k, so that the time loop updates a vector of bonds at once without
     // reordering any sum; w[k * nPad + k2] the same weights for fixed k (the forces); then
-    // K_k^-1 (i, j) at kinv[(i * Dim + j) * nPad + k] and xi_k at xi[d * nPad + k]. A broken
-    // neighbour k2 has zero weight (its volume is out of K_xi and N_xi alike).
+    // K_k^-1 (i, j) at kinv[(i * Dim + j) * nPad + k], xi_k at xi[d * nPad + k] and the energy
+    // share alpha_k at alpha[k]. A broken neighbour k2 has zero weight (its volume is out of K_xi and
+    // N_xi alike), a broken bond k zero share.
     const std::int64_t o = families_.offsets[A];
     const int n = families_.familySize(A);
     const int nPad = padded(n);
@@ -309,9 +310,11 @@ template <int Dim> void BondAssociatedModel<Dim>::buildPairBlock(std::size_t A, 
     double* w = wT + static_cast<std::size_t>(n) * nPad;
     double* kinv = w + static_cast<std::size_t>(n) * nPad;
     double* xiRows = kinv + Dim * Dim * nPad;
+    double* alphaRow = xiRows + Dim * nPad;
     for (int k = 0; k < n; ++k) {
         const Vec xi = X_[families_.neighbours[o + k]] - X_[A];
         for (int d = 0; d < Dim; ++d) xiRows[d * nPad + k] = xi[d];
+        alphaRow[k] = alpha_[o + k];
         for (int i = 0; i < Dim; ++i)
             for (int j = 0; j < Dim; ++j) kinv[(i * Dim + j) * nPad + k] = Kinv_[o + k](i, j);
     }
@@ -397,7 +400,8 @@ void BondAssociatedModel<Dim>::forceStatesFromStress(std::size_t A, const double
     // The force of A's stored energy V_A sum_xi alpha_xi W(F_xi) on its neighbour xi':
     // dF_xi / dY<xi'> = W(xi, xi') (I (x) K_xi^-1 xi'), so
     // t<xi'> = V_A [sum_xi W(xi, xi') Q_xi] xi' with Q_xi = alpha_xi P_xi K_xi^-1, for `passLanes`
-    // neighbours xi' at once, summed over xi in the family's order.
+    // neighbours xi' at once, summed over xi in the family's order. (alpha from the block, which
+    // is in cache, rather than with P from a per-bond array that streams from memory.)
     const std::int64_t o = families_.offsets[A];
     const int n = families_.familySize(A);
     constexpr int D2 = Dim * Dim;
@@ -405,11 +409,12 @@ void BondAssociatedModel<Dim>::forceStatesFromStress(std::size_t A, const double
     const double* w = block + static_cast<std::size_t>(n) * nPad;
     const double* kinv = w + static_cast<std::size_t>(n) * nPad;
     const double* xiRows = kinv + D2 * nPad;
+    const double* alpha = xiRows + Dim * nPad;
     // Q in place, over the family's own bonds only (in a chunk's buffer the next particle's follow).
 #pragma omp simd
     for (int k = 0; k < n; ++k) {
         double a[D2];
-        for (int ij = 0; ij < D2; ++ij) a[ij] = ap[ij * apStride + k];
+        for (int ij = 0; ij < D2; ++ij) a[ij] = alpha[k] * ap[ij * apStride + k];
         for (int i = 0; i < Dim; ++i)
             for (int j = 0; j < Dim; ++j) {
                 double sum = 0.0;
@@ -454,7 +459,7 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
     // Rows of fs >= nPad + stressLanes (the stress update reads and writes whole vectors of lanes).
     const std::size_t fs = static_cast<std::size_t>(maxPad + stressLanes);
     double* Fnew = scratch + (D2 + Dim) * maxPad; // D2 x fs: F_xi at x, after the scratch of deformationGradients
-    double* ap = Fnew + D2 * fs;                  // D2 x fs: alpha_xi P_xi, then alpha_xi P_xi K_xi^-1 (variational)
+    double* ap = Fnew + D2 * fs;                  // D2 x fs: P_xi, then alpha_xi P_xi K_xi^-1 (variational)
     const double* block = pairBlockOf(A, scratch);
     deformationGradients(A, x, block, scratch, Fnew, fs);
     const bool variational = properties_.forceState == PeridynamicProperties::ForceState::variational;
@@ -487,7 +492,7 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
         const Mat P = firstPiolaKirchhoff(sigma, F, inverted);
         if (variational) {
             for (int i = 0; i < Dim; ++i)
-                for (int j = 0; j < Dim; ++j) ap[(i * Dim + j) * fs + k] = alpha_[b] * P(i, j);
+                for (int j = 0; j < Dim; ++j) ap[(i * Dim + j) * fs + k] = P(i, j);
         } else {
             t_[b] = P * m_[b]; // eq. 10
         }
@@ -502,7 +507,7 @@ void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, 
     // The particles A0..A1 in three sweeps, so that the stress update runs over their bonds as one
     // flat sequence (the bonds of consecutive particles are consecutive), in full vectors: per
     // particle it would pad every family to a multiple of the vector width (26 bonds in 32 lanes).
-    // 1. F_xi of every bond (pair products); 2. the stress update and alpha P of every bond;
+    // 1. F_xi of every bond (pair products); 2. the stress update and P of every bond;
     // 3. the force states of every particle (pair products).
     constexpr int D2 = Dim * Dim;
     const std::int64_t first = families_.offsets[A0], last = families_.offsets[A1];
@@ -524,14 +529,12 @@ void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, 
     for (std::int64_t b = first; b < last; b += stressLanes) {
         // The stress and F rows of the batch after next, into L1: the update's loads of them were
         // its hottest instructions (the rows come from beyond L2; 3 % a step measured). Within the
-        // rows (each is nBonds + stressLanes long). The energy shares alpha too (their load was the
-        // next hottest: the lanes and the chunk -3 % of their samples). (Prefetching the internal
-        // variables' rows as well, or 4 batches ahead, measured no faster.)
+        // rows (each is nBonds + stressLanes long). (Prefetching the internal variables' rows as
+        // well, or 4 batches ahead, measured no faster.)
         const std::int64_t ahead = std::min<std::int64_t>(b + 2 * stressLanes, static_cast<std::int64_t>(state.stride) - stressLanes);
         for (int line = 0; line < stressLanes; line += 8) {
             for (const int k : inPlaneAndZz) __builtin_prefetch(state.stress.data() + k * state.stride + ahead + line, 1, 3);
             for (int k = 0; k < Dim * Dim; ++k) __builtin_prefetch(state.F.data() + k * state.stride + ahead + line, 1, 3);
-            __builtin_prefetch(alpha_.data() + ahead + line, 0, 3);
         }
         const std::uint32_t inverted = planeStrainBatch(b, static_cast<int>(std::min<std::int64_t>(stressLanes, last - b)),
                                                         Fnew + (b - first), chunkStride_, state, ap + (b - first), chunkStride_);
@@ -662,19 +665,19 @@ std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int co
         bad |= badLane[c] != 0.0 ? 1 : 0;
     }
     stressUpdate_->integrate(batch);                                      // eq. 43-44
-    // P = sigma cof(F) (in-plane block), times the bond's energy share; zero where not live.
-    // (alpha_ has room for a vector past the last bond, as the state's rows.)
-    const double* alpha = alpha_.data() + b0;
+    // P = sigma cof(F) (in-plane block); zero where not live. (The energy share alpha enters in
+    // forceStatesFromStress, from the pair block: read here it was one more per-bond row streamed
+    // from memory.)
     double P[4][stressLanes];
 #pragma omp simd
     for (int c = 0; c < stressLanes; ++c) {
         const double fxx = Fn[0][c], fyx = Fn[1][c], fxy = Fn[2][c], fyy = Fn[3][c];
-        const double a = live[c] != 0.0 ? alpha[c] : 0.0;
+        const bool isLive = live[c] != 0.0;
         const double sxx = batch.stress[0][c], sxy = batch.stress[1][c], syy = batch.stress[3][c];
-        P[0][c] = a * (sxx * fyy - sxy * fxy);  // P_xx
-        P[1][c] = a * (-sxx * fyx + sxy * fxx); // P_xy
-        P[2][c] = a * (sxy * fyy - syy * fxy);  // P_yx
-        P[3][c] = a * (-sxy * fyx + syy * fxx); // P_yy
+        P[0][c] = isLive ? sxx * fyy - sxy * fxy : 0.0;  // P_xx
+        P[1][c] = isLive ? -sxx * fyx + sxy * fxx : 0.0; // P_xy
+        P[2][c] = isLive ? sxy * fyy - syy * fxy : 0.0;  // P_yx
+        P[3][c] = isLive ? -sxy * fyx + syy * fxx : 0.0; // P_yy
     }
     // All lanes, padding too: the callers' rows have room for a whole batch past their bonds, and
     // nothing reads those lanes. (Storing `count` lanes became a call of memcpy per row, 4 a batch.)

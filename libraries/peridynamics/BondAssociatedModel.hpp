@@ -5,7 +5,7 @@
 // Reference configuration (computed once, contiguous, per particle A with n bonds):
 //   K_xi^-1 per bond, eq. 15 with the biased weights omega_xi(xi, xi') of eq. 12;
 //   the "pair block" of the weights W(xi, xi') = omega_xi(xi, xi') V' (n x n doubles, stored in
-//   both orders), K_xi^-1 and xi of the bonds, so that N_xi = sum_xi' W(xi, xi') Y<xi'> (x) xi'
+//   both orders), K_xi^-1, xi and the energy share alpha_xi of the bonds, so that N_xi = sum_xi' W(xi, xi') Y<xi'> (x) xi'
 //   (eq. 14) is one stream of fused multiply-adds over the family in the time loop (one weight
 //   loaded per Dim^2 of them) and F_xi = N_xi K_xi^-1 (eq. 13);
 //   the force-state vector m_xi with T<xi> = P_xi m_xi (eq. 10; see PeridynamicProperties for the
@@ -120,8 +120,8 @@ private:
     static int padded(int n) { return (n + lanes - 1) / lanes * lanes; }
     void computeShapeTensors(std::size_t A, const std::vector<std::uint8_t>& intact);
     // Doubles of the pair block of a particle with n bonds: W in both orders (2 n nPad), K_xi^-1
-    // (Dim^2 nPad) and xi (Dim nPad), each row zero-padded to nPad.
-    static std::size_t blockSize(int n) { return static_cast<std::size_t>(2 * n + Dim * Dim + Dim) * padded(n); }
+    // (Dim^2 nPad), xi (Dim nPad) and alpha (nPad), each row zero-padded to nPad.
+    static std::size_t blockSize(int n) { return static_cast<std::size_t>(2 * n + Dim * Dim + Dim + 1) * padded(n); }
     void buildPairBlock(std::size_t A, double* block) const;
     // The block of A (precomputed, or built into the end of A's part of the thread's scratch).
     const double* pairBlockOf(std::size_t A, double* scratch) const;
