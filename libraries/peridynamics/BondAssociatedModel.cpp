@@ -11,13 +11,13 @@
 #include <numeric>
 #include <cmath>
 #include <cstring>
+#include <iomanip>
 #include <sstream>
 #include <unordered_map>
 
 namespace periSlide {
 
 namespace {
-constexpr std::size_t automaticPairLimitBytes = std::size_t{2} << 30; // 2 GiB
 
 // P = J sigma F^-T = sigma cof(F) (in-plane block in plane strain); flags det F <= 0.
 template <int Dim>
@@ -151,8 +151,9 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
     for (std::size_t A = 0; A < n; ++A) nPairs_ += static_cast<std::size_t>(families_.familySize(A)) * families_.familySize(A);
     const std::size_t bytes = static_cast<std::size_t>(total) * sizeof(double);
     using PS = PeridynamicProperties::PairStorage;
-    precomputed_ = properties.pairStorage == PS::precomputed ||
-                   (properties.pairStorage == PS::automatic && bytes <= automaticPairLimitBytes);
+    if (properties.pairStorage == PS::automatic)
+        pairLimitBytes_ = static_cast<std::size_t>(properties.pairStorageLimit * double(std::size_t{1} << 20));
+    precomputed_ = properties.pairStorage == PS::precomputed || (properties.pairStorage == PS::automatic && bytes <= pairLimitBytes_);
 
     inverseVolume_.resize(n);
     for (std::size_t A = 0; A < n; ++A) inverseVolume_[A] = 1.0 / volume_[A];
@@ -222,14 +223,22 @@ template <int Dim> void BondAssociatedModel<Dim>::updateReference(std::size_t A,
     for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1] && !anyIntact; ++b) anyIntact = intact[b];
     if (!anyIntact) return;
     // A particle whose bonds changed gets a block of its own, once: the one it had may be shared
-    // by other particles (as their owner or as a sharer), which must keep theirs.
+    // by other particles (as their owner or as a sharer), which must keep theirs. Where that
+    // would take the blocks beyond pairStorageLimit (pairStorage auto), its block is built on the
+    // fly at every step instead (offset -1), from the reference data recomputed above.
     if (!privateBlock_[A]) {
         privateBlock_[A] = 1;
         blockOwner_[A] = A;
-        pairOffset_[A] = static_cast<std::int64_t>(blocks_.size());
-        blocks_.resize(blocks_.size() + blockSize(families_.familySize(A)));
+        const std::size_t size = blockSize(families_.familySize(A));
+        if ((blocks_.size() + size) * sizeof(double) > pairLimitBytes_) {
+            pairOffset_[A] = -1;
+            ++nOnTheFly_;
+        } else {
+            pairOffset_[A] = static_cast<std::int64_t>(blocks_.size());
+            blocks_.resize(blocks_.size() + size);
+        }
     }
-    buildPairBlock(A, blocks_.data() + pairOffset_[A]);
+    if (pairOffset_[A] >= 0) buildPairBlock(A, blocks_.data() + pairOffset_[A]);
 }
 
 template <int Dim> bool BondAssociatedModel<Dim>::rebuildReference(std::size_t A, const std::vector<std::uint8_t>& intact)
@@ -335,7 +344,7 @@ template <int Dim> void BondAssociatedModel<Dim>::buildPairBlock(std::size_t A, 
 
 template <int Dim> const double* BondAssociatedModel<Dim>::pairBlockOf(std::size_t A, double* scratch) const
 {
-    if (precomputed_) return blocks_.data() + pairOffset_[A];
+    if (precomputed_ && pairOffset_[A] >= 0) return blocks_.data() + pairOffset_[A];
     double* own = scratch + particleScratchSize() - blockSize(maxFamily_);
     buildPairBlock(A, own);
     return own;
@@ -726,7 +735,10 @@ template <int Dim> auto BondAssociatedModel<Dim>::forceDensity(std::size_t A) co
 template <int Dim> std::size_t BondAssociatedModel<Dim>::particleScratchSize() const
 {
     const std::size_t maxPad = padded(maxFamily_);
-    return (Dim * Dim + Dim) * maxPad + 2 * Dim * Dim * (maxPad + stressLanes) + (precomputed_ ? 0 : blockSize(maxFamily_));
+    // (Room for a block built on the fly: all of them without precomputed blocks, and those of
+    // particles rebuilt beyond pairStorageLimit with pairStorage auto.)
+    const bool onTheFly = !precomputed_ || pairLimitBytes_ != std::numeric_limits<std::size_t>::max();
+    return (Dim * Dim + Dim) * maxPad + 2 * Dim * Dim * (maxPad + stressLanes) + (onTheFly ? blockSize(maxFamily_) : 0);
 }
 
 template <int Dim> std::size_t BondAssociatedModel<Dim>::scratchSize() const
@@ -849,11 +861,14 @@ template <int Dim> std::vector<SymmTensor> BondAssociatedModel<Dim>::averageStre
 
 template <int Dim> std::string BondAssociatedModel<Dim>::storageSummary() const
 {
-    return std::to_string(nPairs()) + " bond pairs (" +
-           (precomputed_ ? std::to_string(nUniqueBlocks()) + " distinct neighbourhoods, " + std::to_string(pairBytes() >> 20) +
-                               " MiB precomputed"
-                         : std::string("computed on the fly")) +
-           ")";
+    std::ostringstream os;
+    os << nPairs() << " bond pairs (";
+    if (precomputed_)
+        os << nUniqueBlocks() << " distinct neighbourhoods, " << std::setprecision(3)
+           << static_cast<double>(pairBytes()) / double(std::size_t{1} << 20) << " MiB precomputed)";
+    else
+        os << "computed on the fly)";
+    return os.str();
 }
 
 template class BondAssociatedModel<2>;

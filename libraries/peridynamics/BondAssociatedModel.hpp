@@ -39,6 +39,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace periSlide {
@@ -59,6 +60,9 @@ public:
     std::size_t nPairs() const override { return nPairs_; }
     /// Distinct neighbourhood configurations (pair blocks) after sharing identical ones.
     std::size_t nUniqueBlocks() const override { return nUniqueBlocks_; }
+    /// Particles rebuilt after failure whose blocks are built on the fly, as the precomputed ones
+    /// reached pairStorageLimit.
+    std::size_t nBlocksOnTheFly() const { return nOnTheFly_; }
     std::string storageSummary() const override;
 
 
@@ -172,6 +176,8 @@ private:
     std::vector<double> blocks_;            // the pair blocks (buildPairBlock)
     std::size_t nPairs_ = 0;
     std::vector<std::uint8_t> privateBlock_; // per particle: its block is its own (rebuilt after failure)
+    std::size_t pairLimitBytes_ = std::numeric_limits<std::size_t>::max(); // of blocks_ (pairStorage auto)
+    std::size_t nOnTheFly_ = 0; // rebuilt particles whose blocks did not fit under the limit
     std::vector<std::uint8_t> invertedFlag_;   // per particle, written by the thread that updates it
     std::vector<std::size_t> invertedParticles_;
     bool precomputed_ = true;

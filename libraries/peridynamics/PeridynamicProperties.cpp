@@ -51,6 +51,11 @@ PeridynamicProperties PeridynamicProperties::read(const Dictionary& d, double dx
     const auto s = d.getWordOrDefault("pairStorage", "auto", {"auto", "precomputed", "onTheFly"});
     p.pairStorage = s == "precomputed" ? PairStorage::precomputed : s == "onTheFly" ? PairStorage::onTheFly
                                                                                      : PairStorage::automatic;
+    p.pairStorageLimit = d.getOrDefault<double>("pairStorageLimit", 2048.0);
+    if (!(p.pairStorageLimit > 0))
+        throw InputError(d.entry("pairStorageLimit").where, "pairStorageLimit must be a positive number of MiB");
+    if (d.found("pairStorageLimit") && p.pairStorage != PairStorage::automatic)
+        throw InputError(d.entry("pairStorageLimit").where, "pairStorageLimit applies to pairStorage auto only");
     return p;
 }
 

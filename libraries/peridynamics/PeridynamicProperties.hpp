@@ -10,7 +10,9 @@
 //     forceState      variational;  // variational | bondStress (eq. 10 as printed; see BondAssociatedModel.hpp)
 //     forceStateNormalisation consistent;  // bondStress only: consistent | none | horizonVolumeRatio
 //     volumeCorrection false;       // partial volumes of neighbours cut by the horizon
-//     pairStorage     auto;         // precomputed | onTheFly | auto (precomputed below 2 GB)
+//     pairStorage     auto;         // precomputed | onTheFly | auto (precomputed below pairStorageLimit)
+//     pairStorageLimit 2048;        // MiB of pair blocks that auto keeps: the blocks of particles
+//                                   // rebuilt after bond failure beyond it are computed on the fly
 //
 // forceStateNormalisation: eq. 10 with the bond-associated K_xi over-counts the divergence of P
 // (sum_B K_xi^-1 xi (x) xi V_B = S != I: S = 5.5 I on a 2D square lattice with delta = 3 dx and
@@ -40,6 +42,7 @@ struct PeridynamicProperties {
     Normalisation normalisation = Normalisation::consistent;
     bool volumeCorrection = false;
     PairStorage pairStorage = PairStorage::automatic;
+    double pairStorageLimit = 2048; // MiB (auto)
     std::string stabilisation = "none";  // correspondence: the CorrespondenceStabilisation by name
     double stabilisationCoefficient = 0; // its dimensionless coefficient (G of Silling 2017)
 

@@ -12,6 +12,7 @@
 #include "constitutive/DruckerPrager.hpp"
 #include "constitutive/LinearElastic.hpp"
 #include "core/Error.hpp"
+#include "peridynamics/BondAssociatedModel.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
 
 #include <gtest/gtest.h>
@@ -494,4 +495,68 @@ TEST(Failure, ThreeDimensionalBlockStretchedApartFallsFreely)
     for (double f : failedParticles(solver.model().families(), s.bonds)) EXPECT_EQ(f, 1.0);
     solver.step(1e-3, 0.0, g);
     for (const auto& a : s.a) ASSERT_EQ(a, g);
+}
+
+TEST(Failure, RebuiltBlocksBeyondThePairStorageLimitAreBuiltOnTheFlyWithTheSameBits)
+{
+    // A particle that loses bonds gets a pair block of its own. With pairStorage auto, once the
+    // blocks would pass pairStorageLimit, the next ones are built at every step instead of stored:
+    // memory bounded, and the same arithmetic (the same bits) as with the blocks stored.
+    const ParticleCloud cloud = test::squareLattice(30, 10, 0.5);
+    auto solverWith = [&](double limitMiB) {
+        PeridynamicProperties p;
+        p.horizon = 3 * cloud.dx;
+        p.pairStorageLimit = limitMiB;
+        return std::make_unique<ExplicitSolver<2>>(cloud, p, std::make_unique<LinearElastic>(rho, E, nu), Eigen::Vector2d(0, -9.81));
+    };
+    auto stored = solverWith(2048);
+    const std::size_t initialBytes = stored->model().pairBytes();
+    const int interiorFamily = stored->model().families().familySize(5 * 30 + 15);
+    const std::size_t blockBytes = static_cast<std::size_t>(2 * interiorFamily + 2 * 2 + 2 + 1) * 32 * sizeof(double); // 28 bonds, rows of 32
+    ASSERT_EQ(interiorFamily, 28);
+    const double limitMiB = static_cast<double>(initialBytes + blockBytes + blockBytes / 2) / double(1 << 20); // room for one more block
+    auto limited = solverWith(limitMiB);
+    ASSERT_TRUE(limited->model().pairsPrecomputed());
+    ASSERT_EQ(limited->model().pairBytes(), initialBytes);
+
+    const double dt = 1e-3;
+    for (auto* solver : {stored.get(), limited.get()}) {
+        auto& model = solver->model();
+        auto& s = solver->state();
+        solver->initialiseAccelerations(Eigen::Vector2d(0, -9.81));
+        MaterialFailure<2> failure(model, nullptr, true);
+        std::vector<std::int64_t> bonds;
+        for (const std::size_t A : {5 * 30 + 5, 5 * 30 + 10, 5 * 30 + 15, 5 * 30 + 20, 5 * 30 + 25}) // interior particles
+            bonds.push_back(model.families().offsets[A]);
+        failure.breakBonds(bonds, s.x, s.bonds, model);
+        for (int n = 0; n < 50; ++n) solver->step(dt, 0.0, Eigen::Vector2d(0, -9.81));
+    }
+    // Five broken bonds rebuild ten particles (each bond's two ends): all ten blocks stored
+    // without the limit; one more block under it, the other nine on the fly.
+    const auto& withLimit = dynamic_cast<const BondAssociatedModel<2>&>(limited->model());
+    EXPECT_EQ(dynamic_cast<const BondAssociatedModel<2>&>(stored->model()).nBlocksOnTheFly(), 0u);
+    EXPECT_GE(stored->model().pairBytes(), initialBytes + 9 * blockBytes);
+    EXPECT_EQ(withLimit.nBlocksOnTheFly(), 9u);
+    EXPECT_GT(withLimit.pairBytes(), initialBytes);
+    EXPECT_LE(withLimit.pairBytes(), static_cast<std::size_t>(limitMiB * double(1 << 20)));
+    test::expectSameBits(stored->state(), limited->state());
+}
+
+TEST(Failure, PairStorageLimitIsReadInMiBAndChecked)
+{
+    EXPECT_EQ(PeridynamicProperties::read(Dictionary::parse(""), 0.1).pairStorageLimit, 2048.0);
+    EXPECT_EQ(PeridynamicProperties::read(Dictionary::parse("pairStorageLimit 64;"), 0.1).pairStorageLimit, 64.0);
+    auto message = [](const std::string& text) {
+        try {
+            PeridynamicProperties::read(Dictionary::parse(text, "constant/peridynamicProperties"), 0.1);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const std::string zero = message("m1 3;\npairStorageLimit 0;\n");
+    EXPECT_NE(zero.find("constant/peridynamicProperties"), std::string::npos) << zero;
+    EXPECT_NE(zero.find(":2"), std::string::npos) << zero; // the line of the key
+    EXPECT_NE(zero.find("positive number of MiB"), std::string::npos) << zero;
+    EXPECT_NE(message("pairStorage precomputed;\npairStorageLimit 64;\n").find("pairStorage auto only"), std::string::npos);
 }
