@@ -151,7 +151,7 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
     for (std::size_t A = 0; A < n; ++A) nPairs_ += static_cast<std::size_t>(families_.familySize(A)) * families_.familySize(A);
     const std::size_t bytes = static_cast<std::size_t>(total) * sizeof(double);
     using PS = PeridynamicProperties::PairStorage;
-    if (properties.pairStorage == PS::automatic)
+    if (properties.pairStorage == PS::automatic) // (the properties keep the limit below 2^40 MiB)
         pairLimitBytes_ = static_cast<std::size_t>(properties.pairStorageLimit * double(std::size_t{1} << 20));
     precomputed_ = properties.pairStorage == PS::precomputed || (properties.pairStorage == PS::automatic && bytes <= pairLimitBytes_);
 
@@ -159,7 +159,7 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
     for (std::size_t A = 0; A < n; ++A) inverseVolume_[A] = 1.0 / volume_[A];
     Kinv_.resize(nb);
     m_.resize(nb);
-    alpha_.resize(nb + stressLanes);
+    alpha_.resize(nb);
     t_.assign(nb, Vec::Zero());
     intactRef_.assign(nb, 1);
     privateBlock_.assign(n, 0);
@@ -229,11 +229,16 @@ template <int Dim> void BondAssociatedModel<Dim>::updateReference(std::size_t A,
     if (!privateBlock_[A]) {
         privateBlock_[A] = 1;
         blockOwner_[A] = A;
+        // (The capacity grows by an eighth at a time, up to the limit: a vector's own doubling
+        // would hold up to twice the limit.)
         const std::size_t size = blockSize(families_.familySize(A));
-        if ((blocks_.size() + size) * sizeof(double) > pairLimitBytes_) {
+        const std::size_t limit = pairLimitBytes_ / sizeof(double);
+        if (blocks_.size() + size > limit) {
             pairOffset_[A] = -1;
             ++nOnTheFly_;
         } else {
+            if (blocks_.size() + size > blocks_.capacity())
+                blocks_.reserve(std::min(limit, blocks_.size() + std::max(size, blocks_.size() / 8)));
             pairOffset_[A] = static_cast<std::int64_t>(blocks_.size());
             blocks_.resize(blocks_.size() + size);
         }
@@ -864,7 +869,7 @@ template <int Dim> std::string BondAssociatedModel<Dim>::storageSummary() const
     std::ostringstream os;
     os << nPairs() << " bond pairs (";
     if (precomputed_)
-        os << nUniqueBlocks() << " distinct neighbourhoods, " << std::setprecision(3)
+        os << nUniqueBlocks() << " distinct neighbourhoods, " << std::fixed << std::setprecision(1)
            << static_cast<double>(pairBytes()) / double(std::size_t{1} << 20) << " MiB precomputed)";
     else
         os << "computed on the fly)";

@@ -55,8 +55,8 @@ public:
                         const ConstitutiveModel& material);
 
     bool pairsPrecomputed() const override { return precomputed_; }
-    /// Bytes of the precomputed pair blocks (0 when computed on the fly).
-    std::size_t pairBytes() const override { return blocks_.size() * sizeof(double); }
+    /// Bytes held for the precomputed pair blocks (0 when computed on the fly).
+    std::size_t pairBytes() const override { return blocks_.capacity() * sizeof(double); }
     std::size_t nPairs() const override { return nPairs_; }
     /// Distinct neighbourhood configurations (pair blocks) after sharing identical ones.
     std::size_t nUniqueBlocks() const override { return nUniqueBlocks_; }
@@ -127,14 +127,15 @@ private:
     // (Dim^2 nPad), xi (Dim nPad) and alpha (nPad), each row zero-padded to nPad.
     static std::size_t blockSize(int n) { return static_cast<std::size_t>(2 * n + Dim * Dim + Dim + 1) * padded(n); }
     void buildPairBlock(std::size_t A, double* block) const;
-    // The block of A (precomputed, or built into the end of A's part of the thread's scratch).
+    // The block of A (precomputed, or built into the end of A's part of the thread's scratch: twice
+    // a step in the 2D chunks, for F and for the force states, O(n^2) exponentials each time).
     const double* pairBlockOf(std::size_t A, double* scratch) const;
     bool anyIntactBond(std::size_t A, const BondState<Dim>& state) const;
     // F_xi of A's bonds at x (eq. 13-14) into F[ij * stride + k] (and up to the padding of A's rows).
     void deformationGradients(std::size_t A, const std::vector<Vec>& x, const double* block, double* scratch, double* F,
                               std::size_t stride) const;
-    // The variational force states t_ of A's bonds from alpha P of its bonds at ap[ij * apStride + k]
-    // (overwritten with alpha P K^-1).
+    // The variational force states t_ of A's bonds from P of its bonds at ap[ij * apStride + k]
+    // (overwritten with alpha P K^-1, alpha from the block).
     void forceStatesFromStress(std::size_t A, const double* block, double* ap, std::size_t apStride) const;
     // One particle: F_xi, the stress update (with `update`) and the force states.
     void bondForceStates(std::size_t A, const std::vector<Vec>& x, BondState<Dim>& state, bool update, double* scratch,
@@ -143,7 +144,7 @@ private:
     // update in one flat sweep; sets invertedFlag_ of them.
     void planeStrainChunk(std::size_t A0, std::size_t A1, const std::vector<Vec>& x, BondState<Dim>& state, double* scratch);
     // The Hughes-Winget and material update of the bonds b0..b0+count (count <= stressLanes) from their new
-    // F at F[ij * fStride + c], alpha P into ap[ij * apStride + c] (all stressLanes lanes of each
+    // F at F[ij * fStride + c], P into ap[ij * apStride + c] (all stressLanes lanes of each
     // row: the rows need room for them); returns the lanes (bit c: bond
     // b0 + c) of intact bonds with det F_xi <= 0.
     std::uint32_t planeStrainBatch(std::int64_t b0, int count, const double* F, std::size_t fStride, BondState<Dim>& state,

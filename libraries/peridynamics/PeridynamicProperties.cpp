@@ -52,8 +52,8 @@ PeridynamicProperties PeridynamicProperties::read(const Dictionary& d, double dx
     p.pairStorage = s == "precomputed" ? PairStorage::precomputed : s == "onTheFly" ? PairStorage::onTheFly
                                                                                      : PairStorage::automatic;
     p.pairStorageLimit = d.getOrDefault<double>("pairStorageLimit", 2048.0);
-    if (!(p.pairStorageLimit > 0))
-        throw InputError(d.entry("pairStorageLimit").where, "pairStorageLimit must be a positive number of MiB");
+    if (!(p.pairStorageLimit > 0 && p.pairStorageLimit < 0x1p40))
+        throw InputError(d.entry("pairStorageLimit").where, "pairStorageLimit must be a positive number of MiB (below 2^40)");
     if (d.found("pairStorageLimit") && p.pairStorage != PairStorage::automatic)
         throw InputError(d.entry("pairStorageLimit").where, "pairStorageLimit applies to pairStorage auto only");
     return p;

@@ -497,24 +497,41 @@ TEST(Failure, ThreeDimensionalBlockStretchedApartFallsFreely)
     for (const auto& a : s.a) ASSERT_EQ(a, g);
 }
 
-TEST(Failure, RebuiltBlocksBeyondThePairStorageLimitAreBuiltOnTheFlyWithTheSameBits)
+namespace {
+// Bytes of the pair block of a particle with n bonds: W in both orders, K^-1, xi and alpha, rows of
+// n padded to the 8 doubles of a vector (BondAssociatedModel's layout).
+template <int Dim> std::size_t pairBlockBytes(int n)
 {
-    // A particle that loses bonds gets a pair block of its own. With pairStorage auto, once the
-    // blocks would pass pairStorageLimit, the next ones are built at every step instead of stored:
-    // memory bounded, and the same arithmetic (the same bits) as with the blocks stored.
-    const ParticleCloud cloud = test::squareLattice(30, 10, 0.5);
+    return static_cast<std::size_t>(2 * n + Dim * Dim + Dim + 1) * static_cast<std::size_t>((n + 7) / 8 * 8) * sizeof(double);
+}
+
+// Breaks the first bond of each of `particles` (and so its reverse: ten particles rebuilt for five
+// bonds) in a solver with the pair blocks stored and in one whose pairStorageLimit leaves room for
+// one more block, runs both, and checks the blocks beyond the limit were built on the fly with the
+// same bits.
+template <int Dim> void expectRebuiltBlocksBeyondTheLimitOnTheFly(const ParticleCloud& cloud, const std::vector<std::size_t>& particles)
+{
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    Vec g = Vec::Zero();
+    g[1] = -9.81;
     auto solverWith = [&](double limitMiB) {
         PeridynamicProperties p;
         p.horizon = 3 * cloud.dx;
         p.pairStorageLimit = limitMiB;
-        return std::make_unique<ExplicitSolver<2>>(cloud, p, std::make_unique<LinearElastic>(rho, E, nu), Eigen::Vector2d(0, -9.81));
+        return std::make_unique<ExplicitSolver<Dim>>(cloud, p, std::make_unique<LinearElastic>(rho, E, nu), g);
     };
     auto stored = solverWith(2048);
+    const auto& families = stored->model().families();
     const std::size_t initialBytes = stored->model().pairBytes();
-    const int interiorFamily = stored->model().families().familySize(5 * 30 + 15);
-    const std::size_t blockBytes = static_cast<std::size_t>(2 * interiorFamily + 2 * 2 + 2 + 1) * 32 * sizeof(double); // 28 bonds, rows of 32
-    ASSERT_EQ(interiorFamily, 28);
-    const double limitMiB = static_cast<double>(initialBytes + blockBytes + blockBytes / 2) / double(1 << 20); // room for one more block
+    std::vector<std::size_t> rebuilt;
+    std::size_t rebuiltBytes = 0, largest = 0;
+    for (const std::size_t A : particles)
+        for (const std::size_t B : {A, static_cast<std::size_t>(families.neighbours[families.offsets[A]])}) {
+            rebuilt.push_back(B);
+            rebuiltBytes += pairBlockBytes<Dim>(families.familySize(B));
+            largest = std::max(largest, pairBlockBytes<Dim>(families.familySize(B)));
+        }
+    const double limitMiB = static_cast<double>(initialBytes + largest + largest / 4) / double(1 << 20); // room for one more block, not two
     auto limited = solverWith(limitMiB);
     ASSERT_TRUE(limited->model().pairsPrecomputed());
     ASSERT_EQ(limited->model().pairBytes(), initialBytes);
@@ -523,23 +540,39 @@ TEST(Failure, RebuiltBlocksBeyondThePairStorageLimitAreBuiltOnTheFlyWithTheSameB
     for (auto* solver : {stored.get(), limited.get()}) {
         auto& model = solver->model();
         auto& s = solver->state();
-        solver->initialiseAccelerations(Eigen::Vector2d(0, -9.81));
-        MaterialFailure<2> failure(model, nullptr, true);
+        solver->initialiseAccelerations(g);
+        MaterialFailure<Dim> failure(model, nullptr, true);
         std::vector<std::int64_t> bonds;
-        for (const std::size_t A : {5 * 30 + 5, 5 * 30 + 10, 5 * 30 + 15, 5 * 30 + 20, 5 * 30 + 25}) // interior particles
-            bonds.push_back(model.families().offsets[A]);
+        for (const std::size_t A : particles) bonds.push_back(model.families().offsets[A]);
         failure.breakBonds(bonds, s.x, s.bonds, model);
-        for (int n = 0; n < 50; ++n) solver->step(dt, 0.0, Eigen::Vector2d(0, -9.81));
+        for (int n = 0; n < 30; ++n) solver->step(dt, 0.0, g);
     }
-    // Five broken bonds rebuild ten particles (each bond's two ends): all ten blocks stored
-    // without the limit; one more block under it, the other nine on the fly.
-    const auto& withLimit = dynamic_cast<const BondAssociatedModel<2>&>(limited->model());
-    EXPECT_EQ(dynamic_cast<const BondAssociatedModel<2>&>(stored->model()).nBlocksOnTheFly(), 0u);
-    EXPECT_GE(stored->model().pairBytes(), initialBytes + 9 * blockBytes);
-    EXPECT_EQ(withLimit.nBlocksOnTheFly(), 9u);
-    EXPECT_GT(withLimit.pairBytes(), initialBytes);
+    const auto& withLimit = dynamic_cast<const BondAssociatedModel<Dim>&>(limited->model());
+    EXPECT_EQ(dynamic_cast<const BondAssociatedModel<Dim>&>(stored->model()).nBlocksOnTheFly(), 0u);
+    EXPECT_GE(stored->model().pairBytes(), initialBytes + rebuiltBytes); // all stored (the bytes held: at least their sum)
+    EXPECT_EQ(withLimit.nBlocksOnTheFly(), rebuilt.size() - 1);          // one stored, the others on the fly
     EXPECT_LE(withLimit.pairBytes(), static_cast<std::size_t>(limitMiB * double(1 << 20)));
-    test::expectSameBits(stored->state(), limited->state());
+    for (std::size_t i = 0; i < stored->state().x.size(); ++i) {
+        ASSERT_EQ(stored->state().x[i], limited->state().x[i]) << "particle " << i;
+        ASSERT_EQ(stored->state().a[i], limited->state().a[i]) << "particle " << i;
+    }
+    EXPECT_EQ(stored->state().bonds.stress, limited->state().bonds.stress);
+    // The breaks did change the motion (the check above compares something).
+    auto intact = solverWith(2048);
+    intact->initialiseAccelerations(g);
+    for (int n = 0; n < 30; ++n) intact->step(dt, 0.0, g);
+    EXPECT_NE(intact->state().a, stored->state().a);
+}
+} // namespace
+
+TEST(Failure, RebuiltBlocksBeyondThePairStorageLimitAreBuiltOnTheFlyWithTheSameBits)
+{
+    // A particle that loses bonds gets a pair block of its own. With pairStorage auto, once the
+    // blocks would pass pairStorageLimit, the next ones are built at every step instead of stored:
+    // memory bounded, and the same arithmetic (the same bits) as with the blocks stored. 2D (the
+    // chunks' flat stress update) and 3D (the per-particle update, the block after its buffers).
+    expectRebuiltBlocksBeyondTheLimitOnTheFly<2>(test::squareLattice(30, 10, 0.5), {155, 160, 165, 170, 175});
+    expectRebuiltBlocksBeyondTheLimitOnTheFly<3>(test::squareLattice(8, 8, 0.5, 8), {4 * 64 + 4 * 8 + 4, 4 * 64 + 3 * 8 + 4});
 }
 
 TEST(Failure, PairStorageLimitIsReadInMiBAndChecked)

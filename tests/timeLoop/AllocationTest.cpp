@@ -1,7 +1,7 @@
 // The time loop allocates nothing (the design rule of the solver issue: everything that depends
 // only on the reference configuration is precomputed, each thread's scratch is allocated once):
-// every C++ allocation of this test executable is counted (the global operator new replaced, as
-// the standard allows), and a time step of a Drucker-Prager slope under shaking, on the rigid
+// every C++ allocation of this test executable (an executable of its own) is counted (the global
+// operator new replaced, as the standard allows), and a time step of a Drucker-Prager slope under shaking, on the rigid
 // ground, with a fixed base, on every thread the machine has, must make none once the first steps
 // have set up the threads' scratch: 2D bond-associated (the tutorial's path), with bond failure
 // checked, the classic model, and 3D.
@@ -17,7 +17,9 @@
 #include <omp.h>
 
 #include <atomic>
+#include <cstdint>
 #include <cstdlib>
+#include <iostream>
 #include <new>
 
 namespace {
@@ -27,6 +29,7 @@ void* counted(std::size_t size, std::size_t alignment)
 {
     allocations.fetch_add(1, std::memory_order_relaxed);
     if (size == 0) size = 1;
+    if (size > SIZE_MAX - alignment) throw std::bad_alloc();
     void* p = alignment > alignof(std::max_align_t) ? std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment)
                                                     : std::malloc(size);
     if (!p) throw std::bad_alloc();
@@ -38,7 +41,16 @@ void* operator new(std::size_t size) { return counted(size, 0); }
 void* operator new[](std::size_t size) { return counted(size, 0); }
 void* operator new(std::size_t size, std::align_val_t a) { return counted(size, static_cast<std::size_t>(a)); }
 void* operator new[](std::size_t size, std::align_val_t a) { return counted(size, static_cast<std::size_t>(a)); }
-// (std::free takes both kinds; the nothrow forms of new call the ones above.)
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept
+{
+    try {
+        return counted(size, 0);
+    } catch (const std::bad_alloc&) {
+        return nullptr;
+    }
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
+// (std::free takes both kinds.)
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
