@@ -5,9 +5,9 @@
 // Reference configuration (computed once, contiguous, per particle A with n bonds):
 //   K_xi^-1 per bond, eq. 15 with the biased weights omega_xi(xi, xi') of eq. 12;
 //   the "pair block" of the weights W(xi, xi') = omega_xi(xi, xi') V' (n x n doubles, stored in
-//   both orders), K_xi^-1, xi and the energy share alpha_xi of the bonds, so that N_xi = sum_xi' W(xi, xi') Y<xi'> (x) xi'
-//   (eq. 14) is one stream of fused multiply-adds over the family in the time loop (one weight
-//   loaded per Dim^2 of them) and F_xi = N_xi K_xi^-1 (eq. 13);
+//   both orders), K_xi^-1, xi and the energy share alpha_xi of the bonds, so that
+//   N_xi = sum_xi' W(xi, xi') Y<xi'> (x) xi' (eq. 14) is one stream of fused multiply-adds over the
+//   family in the time loop (one weight loaded per Dim^2 of them) and F_xi = N_xi K_xi^-1 (eq. 13);
 //   the force-state vector m_xi with T<xi> = P_xi m_xi (eq. 10; see PeridynamicProperties for the
 //   normalisation).
 // Time loop (computeForces): F_xi at the new positions, the Hughes-Winget stress update of every

@@ -1,10 +1,10 @@
 // The time loop allocates nothing (the design rule of the solver issue: everything that depends
-// only on the reference configuration is precomputed, each thread's scratch is allocated once):
-// every C++ allocation of this test executable (an executable of its own) is counted (the global
-// operator new replaced, as the standard allows), and a time step of a Drucker-Prager slope under shaking, on the rigid
-// ground, with a fixed base, on every thread the machine has, must make none once the first steps
-// have set up the threads' scratch: 2D bond-associated (the tutorial's path), with bond failure
-// checked, the classic model, and 3D.
+// only on the reference configuration is precomputed, each thread's scratch is allocated once).
+// Every C++ allocation of this test executable (an executable of its own) is counted, the global
+// operator new replaced as the standard allows. A time step of a Drucker-Prager slope under
+// shaking, on the rigid ground, with a fixed base, on every thread the machine has, must make none
+// once the first steps have set up the threads' scratch: 2D bond-associated (the tutorial's path),
+// with bond failure checked (while no bond breaks), the classic model, and 3D.
 
 #include "Lattice.hpp"
 
