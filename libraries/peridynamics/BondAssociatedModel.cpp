@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -151,9 +152,7 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
     for (std::size_t A = 0; A < n; ++A) nPairs_ += static_cast<std::size_t>(families_.familySize(A)) * families_.familySize(A);
     const std::size_t bytes = static_cast<std::size_t>(total) * sizeof(double);
     using PS = PeridynamicProperties::PairStorage;
-    if (properties.pairStorage == PS::automatic) // (the properties keep the limit below 2^40 MiB)
-        pairLimitBytes_ = static_cast<std::size_t>(properties.pairStorageLimit * double(std::size_t{1} << 20));
-    precomputed_ = properties.pairStorage == PS::precomputed || (properties.pairStorage == PS::automatic && bytes <= pairLimitBytes_);
+    precomputed_ = properties.pairStorage == PS::precomputed || (properties.pairStorage == PS::automatic && bytes <= pairLimitBytes());
 
     inverseVolume_.resize(n);
     for (std::size_t A = 0; A < n; ++A) inverseVolume_[A] = 1.0 / volume_[A];
@@ -232,10 +231,9 @@ template <int Dim> void BondAssociatedModel<Dim>::updateReference(std::size_t A,
         // (The capacity grows by an eighth at a time, up to the limit: a vector's own doubling
         // would hold up to twice the limit.)
         const std::size_t size = blockSize(families_.familySize(A));
-        const std::size_t limit = pairLimitBytes_ / sizeof(double);
+        const std::size_t limit = pairLimitBytes() / sizeof(double);
         if (blocks_.size() + size > limit) {
             pairOffset_[A] = -1;
-            ++nOnTheFly_;
         } else {
             if (blocks_.size() + size > blocks_.capacity())
                 blocks_.reserve(std::min(limit, blocks_.size() + std::max(size, blocks_.size() / 8)));
@@ -345,6 +343,19 @@ template <int Dim> void BondAssociatedModel<Dim>::buildPairBlock(std::size_t A, 
             w[k * nPad + k2] = weight;
         }
     }
+}
+
+template <int Dim> std::size_t BondAssociatedModel<Dim>::pairLimitBytes() const
+{
+    // (The properties keep the limit below 2^40 MiB: no overflow.)
+    if (properties_.pairStorage != PeridynamicProperties::PairStorage::automatic) return std::numeric_limits<std::size_t>::max();
+    return static_cast<std::size_t>(properties_.pairStorageLimit * double(std::size_t{1} << 20));
+}
+
+template <int Dim> std::size_t BondAssociatedModel<Dim>::nBlocksOnTheFly() const
+{
+    if (!precomputed_) return 0; // (all are, and none is counted)
+    return static_cast<std::size_t>(std::count(pairOffset_.begin(), pairOffset_.end(), std::int64_t{-1}));
 }
 
 template <int Dim> const double* BondAssociatedModel<Dim>::pairBlockOf(std::size_t A, double* scratch) const
@@ -742,7 +753,7 @@ template <int Dim> std::size_t BondAssociatedModel<Dim>::particleScratchSize() c
     const std::size_t maxPad = padded(maxFamily_);
     // (Room for a block built on the fly: all of them without precomputed blocks, and those of
     // particles rebuilt beyond pairStorageLimit with pairStorage auto.)
-    const bool onTheFly = !precomputed_ || pairLimitBytes_ != std::numeric_limits<std::size_t>::max();
+    const bool onTheFly = !precomputed_ || properties_.pairStorage == PeridynamicProperties::PairStorage::automatic;
     return (Dim * Dim + Dim) * maxPad + 2 * Dim * Dim * (maxPad + stressLanes) + (onTheFly ? blockSize(maxFamily_) : 0);
 }
 

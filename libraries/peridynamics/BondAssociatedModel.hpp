@@ -39,7 +39,6 @@
 #include <Eigen/Core>
 
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 namespace periSlide {
@@ -62,7 +61,7 @@ public:
     std::size_t nUniqueBlocks() const override { return nUniqueBlocks_; }
     /// Particles rebuilt after failure whose blocks are built on the fly, as the precomputed ones
     /// reached pairStorageLimit.
-    std::size_t nBlocksOnTheFly() const { return nOnTheFly_; }
+    std::size_t nBlocksOnTheFly() const;
     std::string storageSummary() const override;
 
 
@@ -126,6 +125,8 @@ private:
     // Doubles of the pair block of a particle with n bonds: W in both orders (2 n nPad), K_xi^-1
     // (Dim^2 nPad), xi (Dim nPad) and alpha (nPad), each row zero-padded to nPad.
     static std::size_t blockSize(int n) { return static_cast<std::size_t>(2 * n + Dim * Dim + Dim + 1) * padded(n); }
+    // The most bytes of stored blocks: pairStorageLimit with pairStorage auto, else no limit.
+    std::size_t pairLimitBytes() const;
     void buildPairBlock(std::size_t A, double* block) const;
     // The block of A (precomputed, or built into the end of A's part of the thread's scratch: twice
     // a step in the 2D chunks, for F and for the force states, O(n^2) exponentials each time).
@@ -177,8 +178,6 @@ private:
     std::vector<double> blocks_;            // the pair blocks (buildPairBlock)
     std::size_t nPairs_ = 0;
     std::vector<std::uint8_t> privateBlock_; // per particle: its block is its own (rebuilt after failure)
-    std::size_t pairLimitBytes_ = std::numeric_limits<std::size_t>::max(); // of blocks_ (pairStorage auto)
-    std::size_t nOnTheFly_ = 0; // rebuilt particles whose blocks did not fit under the limit
     std::vector<std::uint8_t> invertedFlag_;   // per particle, written by the thread that updates it
     std::vector<std::size_t> invertedParticles_;
     bool precomputed_ = true;

@@ -16,6 +16,7 @@
 //    1/2 C sum omega V |Y - F xi|^2 relative to E0 for each model.
 
 #include "Lattice.hpp"
+#include "PropertiesError.hpp"
 #include "RestartSupport.hpp"
 
 #include "TemporaryDirectory.hpp"
@@ -363,14 +364,7 @@ TEST(ClassicCorrespondence, PeridynamicPropertiesSelectTheModelAndItsStabilisati
     EXPECT_EQ(none.stabilisation, "none");
     // The default stays the bond-associated model.
     EXPECT_EQ(PeridynamicProperties::read(Dictionary::parse(""), 0.1).formulation, PeridynamicProperties::Formulation::bondAssociated);
-    auto message = [](const std::string& text) {
-        try {
-            PeridynamicProperties::read(Dictionary::parse(text, "pd"), 0.1);
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
-        return std::string();
-    };
+    const auto message = [](const std::string& text) { return test::peridynamicPropertiesError(text); };
     EXPECT_NE(message("formulation correspondence;\n").find("needs a zero-energy-mode stabilisation"), std::string::npos);
     EXPECT_NE(message("formulation correspondence;\nstabilisation { type hourglass; }\n").find("silling2017"), std::string::npos);
     EXPECT_NE(message("stabilisation { type none; }\n").find("correspondence only"), std::string::npos);

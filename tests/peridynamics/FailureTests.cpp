@@ -6,6 +6,7 @@
 // break (bit-identical states and intact flags).
 
 #include "Lattice.hpp"
+#include "PropertiesError.hpp"
 #include "RestartSupport.hpp"
 
 #include "TemporaryDirectory.hpp"
@@ -579,17 +580,10 @@ TEST(Failure, PairStorageLimitIsReadInMiBAndChecked)
 {
     EXPECT_EQ(PeridynamicProperties::read(Dictionary::parse(""), 0.1).pairStorageLimit, 2048.0);
     EXPECT_EQ(PeridynamicProperties::read(Dictionary::parse("pairStorageLimit 64;"), 0.1).pairStorageLimit, 64.0);
-    auto message = [](const std::string& text) {
-        try {
-            PeridynamicProperties::read(Dictionary::parse(text, "constant/peridynamicProperties"), 0.1);
-        } catch (const InputError& e) {
-            return std::string(e.what());
-        }
-        return std::string();
-    };
-    const std::string zero = message("m1 3;\npairStorageLimit 0;\n");
+    const std::string zero = test::peridynamicPropertiesError("m1 3;\npairStorageLimit 0;\n");
     EXPECT_NE(zero.find("constant/peridynamicProperties"), std::string::npos) << zero;
     EXPECT_NE(zero.find(":2"), std::string::npos) << zero; // the line of the key
     EXPECT_NE(zero.find("positive number of MiB"), std::string::npos) << zero;
-    EXPECT_NE(message("pairStorage precomputed;\npairStorageLimit 64;\n").find("pairStorage auto only"), std::string::npos);
+    EXPECT_NE(test::peridynamicPropertiesError("pairStorage precomputed;\npairStorageLimit 64;\n").find("pairStorage auto only"),
+              std::string::npos);
 }
