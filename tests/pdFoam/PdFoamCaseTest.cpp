@@ -73,6 +73,13 @@ TEST(PdFoam, ResumedRunIsBitIdentical)
     }
     const std::string out = log(straight.path(), "log.pdFoam");
     EXPECT_NE(out.find("bond updates per second"), std::string::npos);
+    // The progress line every logInterval (50) steps: step 100 is t = 100 x 2e-3 s, with the stage,
+    // the kinetic energy, the largest speed and the expected time to finish.
+    const auto at = out.find("t = 0.2  step 100  stage ");
+    ASSERT_NE(at, std::string::npos) << out;
+    const std::string line = out.substr(at, out.find('\n', at) - at);
+    for (const char* part : {"kinetic energy ", " J  max |U| ", " m/s  ETA ", " s"})
+        EXPECT_NE(line.find(part), std::string::npos) << line;
     EXPECT_NE(out.find("a = 0 after t = 0.15 s"), std::string::npos) << "the log says what happens after the record";
 }
 
