@@ -4,6 +4,11 @@ include(GoogleTest)
 # with a message when it is absent, so that a user's clone still passes.
 set(PERISLIDE_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with shared test data (optional)")
 
+# The single-node Slurm cluster of the ctest fixture slurmCluster (tests/support/slurm): its folder,
+# and the file in which it writes SLURM_CONF=... once it is up.
+set(PERISLIDE_SLURM_DIR "${PROJECT_BINARY_DIR}/slurmCluster")
+set(PERISLIDE_SLURM_ENV "${PERISLIDE_SLURM_DIR}/slurm.env")
+
 # One executable per folder tests/<name>/ (all its *.cpp), linking the libraries it names.
 function(periSlide_add_test_suite name)
   cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})

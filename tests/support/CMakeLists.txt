@@ -5,3 +5,5 @@ target_compile_definitions(testSupport PRIVATE
   PERISLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PERISLIDE_BINARY_DIR="${PROJECT_BINARY_DIR}"
   PERISLIDE_SHARED_DIR="${PERISLIDE_SHARED_DIR}")
+
+add_subdirectory(slurm)
