@@ -15,11 +15,13 @@ namespace periSlide {
 
 /// Recursive-descent parser over the Lexer. Substitutions ($name) are resolved while parsing,
 /// against the entries already read in the enclosing dictionaries (innermost first), as OpenFOAM
-/// does; so a variable must be defined before it is used.
+/// does; so a variable must be defined before it is used. Parsing `asWritten` (to edit the text)
+/// leaves out #include and `$name;` and keeps `$name` as a word.
 class DictionaryParser {
 public:
-    DictionaryParser(std::string_view text, std::string fileName, std::vector<Dictionary*> scopes, int includeDepth)
-        : lexer_(text, std::move(fileName)), scopes_(std::move(scopes)), includeDepth_(includeDepth)
+    DictionaryParser(std::string_view text, std::string fileName, std::vector<Dictionary*> scopes, int includeDepth,
+                     bool asWritten = false)
+        : lexer_(text, std::move(fileName)), scopes_(std::move(scopes)), includeDepth_(includeDepth), asWritten_(asWritten)
     {
     }
 
@@ -27,20 +29,24 @@ public:
     void parseBody(Dictionary& dict, bool braced, const SourceLocation& openedAt)
     {
         scopes_.push_back(&dict);
+        if (asWritten_) dict.body_.begin = dict.body_.lastItemEnd = lexer_.position();
         while (true) {
             const Token& t = lexer_.peek();
             if (t.isEnd()) {
                 if (braced)
                     throw InputError(openedAt, "unclosed '{': the dictionary opened here has no matching '}' "
                                                "before the end of " + lexer_.fileName());
+                if (asWritten_) dict.body_.end = t.begin;
                 break;
             }
             if (t.isPunctuation('}')) {
                 if (!braced) throw InputError(t.where, "unexpected '}' with no matching '{'");
+                if (asWritten_) dict.body_.end = t.begin;
                 lexer_.next();
                 break;
             }
             parseEntry(dict);
+            if (asWritten_) dict.body_.lastItemEnd = lexer_.position();
         }
         scopes_.pop_back();
     }
@@ -54,6 +60,12 @@ private:
             throw InputError(keyToken.where, "expected a keyword, found " + keyToken.describe());
         }
         if (keyToken.kind == Token::Kind::Word && keyToken.text == "#include") {
+            if (asWritten_) {
+                Token fileToken = lexer_.next();
+                if (fileToken.kind != Token::Kind::String && fileToken.kind != Token::Kind::Word)
+                    throw InputError(fileToken.where, "expected a file name after #include, found " + fileToken.describe());
+                return;
+            }
             parseInclude(dict, keyToken);
             return;
         }
@@ -61,6 +73,10 @@ private:
             throw InputError(keyToken.where, "unknown directive '" + keyToken.text + "' (supported: #include)");
         if (keyToken.kind == Token::Kind::Word && keyToken.text.size() > 1 && keyToken.text[0] == '$') {
             // `$sub;` at keyword position merges the entries of that dictionary here.
+            if (asWritten_) {
+                expect(';', "after '" + keyToken.text + "'");
+                return;
+            }
             const Entry& source = resolve(keyToken);
             expect(';', "after '" + keyToken.text + "'");
             if (!source.isDictionary())
@@ -72,11 +88,15 @@ private:
         Entry e;
         e.key = keyToken.text;
         e.where = keyToken.where;
+        e.extent.key = keyToken.begin;
+        e.extent.value = lexer_.peek().begin;
         if (lexer_.peek().isPunctuation('{')) {
             SourceLocation opened = lexer_.next().where;
             auto sub = std::make_shared<Dictionary>(dict.name() + "/" + e.key);
             sub->where_ = keyToken.where;
             parseBody(*sub, true, opened);
+            e.extent.valueEnd = lexer_.position(); // just after the '}'
+            e.extent.end = e.extent.valueEnd - 1;
             e.dict = std::move(sub);
             dict.insert(std::move(e));
             return;
@@ -85,6 +105,8 @@ private:
         while (true) {
             const Token& t = lexer_.peek();
             if (t.isPunctuation(';')) {
+                e.extent.end = t.begin;
+                e.extent.valueEnd = lexer_.position() == keyToken.end ? t.begin : lexer_.position();
                 lexer_.next();
                 break;
             }
@@ -151,7 +173,7 @@ private:
             return;
         }
         case Token::Kind::Word: {
-            if (t.text.size() > 1 && t.text[0] == '$') {
+            if (!asWritten_ && t.text.size() > 1 && t.text[0] == '$') {
                 const Entry& source = resolve(t);
                 if (source.isDictionary()) {
                     Value v;
@@ -311,6 +333,7 @@ private:
     Lexer lexer_;
     std::vector<Dictionary*> scopes_;
     int includeDepth_ = 0;
+    bool asWritten_ = false;
     int inList_ = 0;
 };
 
@@ -319,6 +342,16 @@ Dictionary Dictionary::parse(std::string_view text, const std::string& fileName)
     Dictionary d(fileName);
     d.where_ = {fileName, 1, 1};
     DictionaryParser parser(text, fileName, {}, 0);
+    parser.parseBody(d, false, d.where_);
+    d.markUsed("FoamFile");
+    return d;
+}
+
+Dictionary Dictionary::parseAsWritten(std::string_view text, const std::string& fileName)
+{
+    Dictionary d(fileName);
+    d.where_ = {fileName, 1, 1};
+    DictionaryParser parser(text, fileName, {}, 0, true);
     parser.parseBody(d, false, d.where_);
     d.markUsed("FoamFile");
     return d;
@@ -398,6 +431,7 @@ Entry Entry::clone() const
     Entry e;
     e.key = key;
     e.where = where;
+    e.extent = extent;
     for (const auto& v : values) e.values.push_back(v.clone());
     if (dict) e.dict = std::make_shared<Dictionary>(dict->clone());
     return e;
@@ -411,6 +445,7 @@ Dictionary Dictionary::clone() const
 {
     Dictionary d(name_);
     d.where_ = where_;
+    d.body_ = body_;
     for (const auto& e : entries_) d.entries_.push_back(e.clone());
     return d;
 }

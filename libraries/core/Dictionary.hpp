@@ -50,10 +50,28 @@ struct Value {
     Value clone() const;
 };
 
+/// Where an entry is written in the text of its file (where.file), in bytes, for editing the file
+/// in place (core/DictionaryEditor): the key's first byte; the value's first byte and just after its
+/// last ('{' and just after '}' of a sub-dictionary); the ';' that ends the entry (the '}' of a
+/// sub-dictionary). An empty value, `key ;`, has value == valueEnd == end. `none` where the entry
+/// was not read from a text (set by a program).
+struct EntryExtent {
+    static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+    std::size_t key = none, value = none, valueEnd = none, end = none;
+};
+
+/// Where a dictionary's body is written in the text that Dictionary::parseAsWritten read, in
+/// bytes: just after its '{' (0 for the file itself), its '}' (the end of the text for the file),
+/// and just after its last entry or directive (== begin when there is none).
+struct BodyExtent {
+    std::size_t begin = 0, end = 0, lastItemEnd = 0;
+};
+
 /// One `key ...;` entry or `key { ... }` sub-dictionary.
 struct Entry {
     std::string key;
     SourceLocation where;
+    EntryExtent extent;
     std::vector<Value> values;         // the value stream, for `key v1 v2 ...;`
     std::shared_ptr<Dictionary> dict;  // for `key { ... }`
     bool isDictionary() const { return dict != nullptr; }
@@ -69,11 +87,17 @@ public:
     static Dictionary readFile(const std::filesystem::path& file);
     /// Parse text; `fileName` is used in messages and to resolve #include.
     static Dictionary parse(std::string_view text, const std::string& fileName = "<string>");
+    /// Parse text as it is written, to edit it: the entries of this text only, #include and
+    /// `$name;` directives passed over, `$name` in a value kept as the word it is; every
+    /// dictionary records its BodyExtent (core/DictionaryEditor).
+    static Dictionary parseAsWritten(std::string_view text, const std::string& fileName);
 
     /// The dictionary's name for messages: the file, then the path of sub-dictionaries.
     const std::string& name() const { return name_; }
     void setName(std::string name) { name_ = std::move(name); }
     const SourceLocation& where() const { return where_; }
+    /// Where the body is written (set by parseAsWritten only).
+    const BodyExtent& bodyExtent() const { return body_; }
 
     // ---- look-up ---------------------------------------------------------------------------
     bool found(const std::string& key) const;
@@ -127,6 +151,7 @@ private:
 
     std::string name_;
     SourceLocation where_;
+    BodyExtent body_;
     std::vector<Entry> entries_;
     mutable std::set<std::string> used_;
 };

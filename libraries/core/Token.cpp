@@ -80,8 +80,16 @@ void Lexer::skipSpaceAndComments()
 Token Lexer::lex()
 {
     skipSpaceAndComments();
+    Token t = lexToken();
+    t.end = pos_;
+    return t;
+}
+
+Token Lexer::lexToken()
+{
     Token t;
     t.where = here();
+    t.begin = pos_;
     if (pos_ >= text_.size()) {
         t.kind = Token::Kind::EndOfInput;
         return t;

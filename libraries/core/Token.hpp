@@ -4,6 +4,7 @@
 
 #include "core/Error.hpp"
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -14,6 +15,9 @@ struct Token {
     Kind kind = Kind::EndOfInput;
     std::string text;       // the word, the unquoted string, the number as written, or the mark
     SourceLocation where;
+    // Byte offsets in the text: the token's first byte and just after its last (the closing '"'
+    // of a string), so that a file can be edited in place (core/DictionaryEditor).
+    std::size_t begin = 0, end = 0;
 
     bool isPunctuation(char c) const { return kind == Kind::Punctuation && text.size() == 1 && text[0] == c; }
     bool isEnd() const { return kind == Kind::EndOfInput; }
@@ -43,6 +47,7 @@ public:
 private:
     void skipSpaceAndComments();
     Token lex();
+    Token lexToken(); // lex() after the space and comments
     char get();
 
     std::string_view text_;

@@ -277,3 +277,38 @@ TEST(Dictionary, WriteThenReadGivesTheSameValues)
     EXPECT_EQ(back.subDict("sub").get<double>("x"), 0.1 + 0.2);
     EXPECT_EQ(back.subDict("FoamFile").get<std::string>("object"), "outDict");
 }
+
+TEST(Dictionary, AsWrittenRecordsWhereEachEntryIsWritten)
+{
+    // The offsets are found in the text with std::string::find, independently of the parser.
+    const std::string text = "a 1; // c\ns { t \"x;y\"; l (1\n 2) ; }\n#include \"missing\"\nv $a;\n";
+    const Dictionary d = Dictionary::parseAsWritten(text, "t");
+    EXPECT_EQ(d.keys(), (std::vector<std::string>{"a", "s", "v"})); // the #include is not read
+    const Entry& a = d.entry("a");
+    EXPECT_EQ(a.extent.key, 0u);
+    EXPECT_EQ(a.extent.value, 2u);
+    EXPECT_EQ(a.extent.valueEnd, 3u);
+    EXPECT_EQ(a.extent.end, 3u);
+    const Entry& s = d.entry("s");
+    EXPECT_EQ(s.extent.key, text.find("s {"));
+    EXPECT_EQ(s.extent.value, text.find('{'));
+    EXPECT_EQ(s.extent.end, text.find('}'));
+    EXPECT_EQ(s.extent.valueEnd, text.find('}') + 1);
+    const Entry& str = s.dict->entry("t");
+    EXPECT_EQ(str.extent.value, text.find("\"x;y\""));
+    EXPECT_EQ(str.extent.valueEnd, text.find("\"x;y\"") + 5);
+    EXPECT_EQ(str.extent.end, text.find("\"x;y\"") + 5);
+    const Entry& list = s.dict->entry("l");
+    EXPECT_EQ(list.extent.value, text.find("(1"));
+    EXPECT_EQ(list.extent.valueEnd, text.find(") ;") + 1);
+    EXPECT_EQ(list.extent.end, text.find(") ;") + 2);
+    EXPECT_EQ(s.dict->bodyExtent().begin, text.find('{') + 1);
+    EXPECT_EQ(s.dict->bodyExtent().end, text.find('}'));
+    EXPECT_EQ(s.dict->bodyExtent().lastItemEnd, text.find(") ;") + 3);
+    // $a is kept as written.
+    ASSERT_EQ(d.entry("v").values.size(), 1u);
+    EXPECT_EQ(d.entry("v").values.front().text, "$a");
+    EXPECT_EQ(d.bodyExtent().begin, 0u);
+    EXPECT_EQ(d.bodyExtent().lastItemEnd, text.size() - 1);
+    EXPECT_EQ(d.bodyExtent().end, text.size());
+}
