@@ -1,0 +1,2 @@
+periSlide_add_test_suite(pdDictionary DEPENDS core)
+add_dependencies(pdDictionaryTests pdDictionary)
