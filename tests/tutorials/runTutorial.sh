@@ -14,7 +14,7 @@ pdCloneCase "$src/tutorials/$tutorial" "$work/$name"
 cd "$work/$name"
 if [ -n "$endTime" ]; then
     . "$src/etc/RunFunctions"
-    if grep -q "^endTime[[:space:]]" system/controlDict; then setEntry system/controlDict endTime "$endTime"; fi
+    if pdDictionary system/controlDict -entry endTime > /dev/null 2>&1; then setEntry system/controlDict endTime "$endTime"; fi
 fi
 ./Allrun
 for f in constant/particles/cloudProperties constant/particles/positions "VTK/$name.pvd" "VTK/${name}_reference.vtu"; do
