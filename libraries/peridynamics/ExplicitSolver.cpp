@@ -4,9 +4,11 @@
 #include "core/ConcurrentJobs.hpp"
 #include "core/DeferredPublication.hpp"
 #include "core/FoamFile.hpp"
+#include "peridynamics/OutputRetention.hpp"
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -249,28 +251,83 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
     };
     const auto wall0 = std::chrono::steady_clock::now();
     const std::int64_t firstStep = s.step;
-    std::int64_t lastWritten = -1;
     // A write time's files reach the disk in the background while the steps go on; the next write
-    // time (and the end of the run) waits for them first, and reports a failure of theirs.
+    // time (and the end of the run) waits for them first, and reports a failure of theirs. Only
+    // then does what purgeWrite and purgeRestart no longer keep go (a kill in between leaves more
+    // on disk, never less than a complete write time and a complete restart).
     std::unique_ptr<DeferredPublication> publishing;
+    const std::int64_t restartEvery = settings.restartIntervalSteps(dt);
+    const auto fieldNames = outputFieldNames();
+    const std::vector<bool> selected = settings.fieldsToWrite(fieldNames), every(fieldNames.size(), true);
+    std::optional<OutputRetention> retention;
+    struct WriteTime {
+        std::int64_t step = -1;
+        std::string name;
+        bool restart = false;
+        std::vector<bool> fields;
+    };
+    WriteTime newest;   // the newest write time of this run, with all that was written into it
+    WriteTime inFlight; // what its last write added, being published
+    if (c) {
+        retention.emplace(*c, settings.purgeWrite, settings.purgeRestart);
+        const std::string resumed = resumedTimeIn(*c);
+        if (!resumed.empty()) {
+            retention->resumedFrom(resumed);
+            // Its restart is the state now: a run that ends here need not rewrite it.
+            if (resumed == timeName(s.step * dt, timePrecision))
+                newest = {s.step, resumed, true, std::vector<bool>(fieldNames.size(), false)};
+        }
+    }
     auto secondsSince = [](std::chrono::steady_clock::time_point start) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
     double writingSeconds = 0; // the steps' wait for the write times, in the summary
     int writeTimes = 0;
-    auto writeNow = [&]() {
-        if (!c || lastWritten == s.step) return;
+    auto waitForPublication = [&] {
+        if (!publishing) return;
+        publishing->wait();
+        publishing.reset();
+        retention->published(inFlight.name, inFlight.restart, log);
+    };
+    // The run's last write time has a restart (a longer endTime resumes from it) and, with
+    // writeAllFieldsAtEnd, every field; at a time already written (the time a run resumed at its
+    // end from, or written as the last in the loop), only what it lacks.
+    auto writeNow = [&](bool last) {
+        if (!c) return;
+        const bool again = newest.step == s.step;
+        bool restart = last || s.step % restartEvery == 0;
+        std::vector<bool> fields = last && settings.writeAllFieldsAtEnd ? every : selected;
+        if (again) {
+            restart = restart && !newest.restart;
+            for (std::size_t k = 0; k < fields.size(); ++k) fields[k] = fields[k] && !newest.fields[k];
+        }
+        if (!restart && std::find(fields.begin(), fields.end(), true) == fields.end()) return;
         const auto start = std::chrono::steady_clock::now();
-        if (publishing) publishing->wait();
+        waitForPublication();
+        const std::string name = timeName(s.step * dt, timePrecision);
+        if (!again && !restart) {
+            // A restart/ already there is another run's (or an incomplete one): beside this run's
+            // fields it would resume another history.
+            std::error_code ec;
+            std::filesystem::remove_all(c->timePath(name) / "restart", ec);
+            if (ec) throw IOError((c->timePath(name) / "restart").string(), "cannot remove an earlier run's restart: " + ec.message());
+        }
         publishing = std::make_unique<DeferredPublication>();
-        write(*c, timeName(s.step * dt, timePrecision), s.step * dt, log);
+        write(*c, name, s.step * dt, log, fields, restart);
         publishing->publishInBackground();
-        lastWritten = s.step;
-        ++writeTimes;
+        inFlight = {s.step, name, restart, fields};
+        if (again) {
+            newest.restart = newest.restart || restart;
+            for (std::size_t k = 0; k < fields.size(); ++k) newest.fields[k] = newest.fields[k] || fields[k];
+        } else {
+            newest = inFlight;
+            ++writeTimes;
+        }
         writingSeconds += secondsSince(start);
     };
     std::int64_t announced = -1;
-    while (s.step < nTotal && s.stage < static_cast<std::int64_t>(settings.stages.size())) {
+    const auto nStages = static_cast<std::int64_t>(settings.stages.size());
+    while (s.step < nTotal && s.stage < nStages) {
         const StageSettings& st = settings.stages[s.stage];
         if (announced != s.stage) {
             log << "    stage " << st.name << (st.geostatic ? " (geostatic)" : " (dynamic)") << ": damping " << dampingOf(st)
@@ -314,14 +371,15 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
         // A converged stage ends before the write, so that a restart written here resumes in the
         // next stage exactly as the uninterrupted run goes on.
         if (stageDone) advanceStage(settings, log);
-        if (s.step % writeEvery == 0) writeNow();
+        // The run's last step: endTime, or the end of the last stage (whose end, e.g. a
+        // displacement reset, follows at the next pass, after this write, as it always has).
+        const bool runEnds = s.step == nTotal || s.stage == nStages || (!stageDone && s.stage == nStages - 1 && s.step >= stageEnd);
+        if (s.step % writeEvery == 0 || runEnds) writeNow(runEnds);
     }
-    writeNow();
-    if (publishing) {
-        const auto start = std::chrono::steady_clock::now();
-        publishing->wait();
-        writingSeconds += secondsSince(start);
-    }
+    writeNow(true);
+    const auto start = std::chrono::steady_clock::now();
+    waitForPublication();
+    writingSeconds += secondsSince(start);
     model_.useStressUpdate(nullptr); // the material itself again, whichever stage the run ended in
     const double wall = secondsSince(wall0);
     const double steps = static_cast<double>(s.step - firstStep);
@@ -331,39 +389,60 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
         << "    of which writing " << writingSeconds << " s (" << writeTimes << " write times)\n";
 }
 
-template <int Dim>
-void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double time, std::ostream& log) const
+template <int Dim> std::vector<std::string> ExplicitSolver<Dim>::outputFieldNames() const
 {
-    const auto out = c.outputSettings();
-    const auto dir = c.timePath(name);
-    const auto opts = out.fieldOptions(name);
-    // The fields, written with the restart state's files (after them, the largest).
-    std::vector<std::function<void()>> fields;
-    fields.emplace_back([&] {
+    std::vector<std::string> names{"D", "U", "sigma", "damage"};
+    if (failure) names.emplace_back("failed");
+    for (const auto& variable : material_->outputVariableNames()) names.push_back(variable);
+    return names;
+}
+
+template <int Dim>
+void ExplicitSolver<Dim>::writeOutputField(const std::filesystem::path& dir, const std::string& name, const FieldWriteOptions& opts) const
+{
+    if (name == "D") {
         std::vector<Vec> D(state_.x.size());
         for (std::size_t i = 0; i < D.size(); ++i) D[i] = state_.x[i] - state_.origin[i];
         writeField(dir / "D", toVector3<Dim>(D), opts);
-    });
-    fields.emplace_back([&] { writeField(dir / "U", toVector3<Dim>(state_.v), opts); });
-    fields.emplace_back([&] { writeField(dir / "sigma", model_.averageStress(state_.bonds), opts); });
-    fields.emplace_back([&] { writeField(dir / "damage", model_.damage(state_.bonds), opts); });
-    std::string extra;
-    if (failure) {
-        fields.emplace_back([&] { writeField(dir / "failed", failedParticles(model_.families(), state_.bonds), opts); });
-        extra += " failed";
+    } else if (name == "U") {
+        writeField(dir / "U", toVector3<Dim>(state_.v), opts);
+    } else if (name == "sigma") {
+        writeField(dir / "sigma", model_.averageStress(state_.bonds), opts);
+    } else if (name == "damage") {
+        writeField(dir / "damage", model_.damage(state_.bonds), opts);
+    } else if (name == "failed") {
+        writeField(dir / "failed", failedParticles(model_.families(), state_.bonds), opts);
+    } else {
+        writeField(dir / name,
+                   averageInternalVariable(name, *material_, model_.families(), state_.bonds.stride, state_.bonds.internal,
+                                           state_.bonds.intact),
+                   opts);
     }
-    const auto variables = material_->outputVariableNames();
-    for (const auto& variable : variables) {
-        fields.emplace_back([&] {
-            writeField(dir / variable,
-                       averageInternalVariable(variable, *material_, model_.families(), state_.bonds.stride,
-                                               state_.bonds.internal, state_.bonds.intact),
-                       opts);
-        });
-        extra += " " + variable;
+}
+
+template <int Dim>
+void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double time, std::ostream& log, const std::vector<bool>& fields,
+                                bool withRestart) const
+{
+    const auto dir = c.timePath(name);
+    const auto opts = c.outputSettings().fieldOptions(name);
+    const auto names = outputFieldNames();
+    std::vector<std::function<void()>> jobs;
+    std::string written;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        if (!fields.at(k)) continue;
+        jobs.emplace_back([this, &dir, &opts, &field = names[k]] { writeOutputField(dir, field, opts); });
+        written += (written.empty() ? "" : " ") + names[k];
     }
-    writeRestart(dir / "restart", time, fields);
-    log << "    wrote D U sigma damage" << extra << " and restart/ to " << dir.string()
+    if (withRestart) {
+        // The fields with the restart state's files (after them, the largest).
+        writeRestart(dir / "restart", time, jobs);
+        written += written.empty() ? "restart/" : " and restart/";
+    } else {
+        std::filesystem::create_directories(dir);
+        runConcurrently(jobs);
+    }
+    log << "    wrote " << written << " to " << dir.string()
         << (DeferredPublication::current() ? " (synced to disk in the background)" : "") << "\n";
 }
 
@@ -490,6 +569,18 @@ template <int Dim> void ExplicitSolver<Dim>::readRestart(const std::filesystem::
     // F of the last step, recomputed from x by the same kernel that produced it: the same bits.
     std::vector<Vec> f;
     model_.forcesFromStress(s.x, s.bonds, f);
+    restartRead_ = dir;
+}
+
+template <int Dim> std::string ExplicitSolver<Dim>::resumedTimeIn(const Case& c) const
+{
+    if (restartRead_.empty()) return "";
+    auto restart = std::filesystem::absolute(restartRead_).lexically_normal();
+    if (restart.filename().empty()) restart = restart.parent_path(); // written with a trailing '/'
+    const auto timeDir = restart.parent_path();
+    std::error_code ec;
+    if (!std::filesystem::equivalent(timeDir.parent_path(), c.root(), ec) || ec) return "";
+    return timeDir.filename().string();
 }
 
 template class ExplicitSolver<2>;

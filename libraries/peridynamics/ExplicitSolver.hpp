@@ -74,12 +74,18 @@ public:
     /// Run all stages to settings.endTime, logging to `log`; writes into the case when given.
     void run(const SolverSettings& settings, double dt, const Case* c, std::ostream& log);
 
-    /// Per-particle fields D, U, sigma, damage into <case>/<timeName>/, restart state into
-    /// <case>/<timeName>/restart/ (binary).
-    void write(const Case& c, const std::string& timeName, double time, std::ostream& log) const;
+    /// The per-particle fields a write time can hold, in the order written: D, U, sigma, damage,
+    /// failed (with failure on), the material's output variables.
+    std::vector<std::string> outputFieldNames() const;
+    /// The fields of outputFieldNames() chosen by `fields` into <case>/<timeName>/ and, when
+    /// `withRestart`, the restart state into <case>/<timeName>/restart/ (binary, its marker last).
+    void write(const Case& c, const std::string& timeName, double time, std::ostream& log, const std::vector<bool>& fields,
+               bool withRestart) const;
     /// The restart state into dir (binary), `alsoWrite`'s files written alongside (the other jobs of
     /// a write time), restartProperties after all of them.
     void writeRestart(const std::filesystem::path& dir, double time, const std::vector<std::function<void()>>& alsoWrite = {}) const;
+    /// Reads the restart state in dir; run() then counts dir's time directory (when in its case)
+    /// as the oldest of the run's write times and restarts (purgeWrite, purgeRestart).
     void readRestart(const std::filesystem::path& dir);
 
 private:
@@ -90,6 +96,9 @@ private:
     void advanceStage(const SolverSettings& settings, std::ostream& log);
     void useStageMaterial(const StageSettings& stage);
     std::string failureSummary() const;
+    void writeOutputField(const std::filesystem::path& dir, const std::string& name, const FieldWriteOptions& options) const;
+    /// The name of the time directory of case c that the restart read came from, or "".
+    std::string resumedTimeIn(const Case& c) const;
     std::unique_ptr<ConstitutiveModel> material_; // before model_, which refers to it
     std::unique_ptr<ConstitutiveModel> elasticPart_; // material_'s elastic part, for elasticOnly stages
     std::unique_ptr<PeridynamicModel<Dim>> modelStorage_; // formulation of PeridynamicProperties
@@ -100,6 +109,7 @@ private:
     std::string referenceFingerprint_; // of the reference positions and volumes, for the restarts
     std::int64_t firstFailure_ = -1;  // the first particle to fail in this run (announced once in the log)
     bool failureAnnounced_ = false;
+    std::filesystem::path restartRead_; // the restart/ folder the state was read from, if any
 };
 
 extern template class ExplicitSolver<2>;

@@ -8,6 +8,11 @@
 //     writeInterval   500;         // steps (timeStep) or seconds (runTime)
 //     logInterval     1000;        // steps between log lines
 //     startFrom       latestTime;  // startTime | latestTime (resume from the last restart/)
+//     writeFields     (D U damage); // fields of a write time; default: all the solver writes
+//     writeAllFieldsAtEnd true;    // the run's last write time gets every field (default true)
+//     restartInterval 2000;        // units of writeInterval, a whole multiple of it; default: = writeInterval
+//     purgeRestart    1;           // keep the newest N restarts; 0: all (default 1)
+//     purgeWrite      0;           // keep the newest N write times of this run; 0: all (default 0)
 //     stages
 //     {
 //         geostatic { type geostatic; duration 10; kineticEnergyTolerance 1e-5;
@@ -28,10 +33,27 @@
 // groundMotion true, the base acceleration a(t) of constant/groundMotion as the body force
 // -rho a(t) along its direction: shaking in the frame of the moving base, with t counted from the
 // start of the stage and a = 0 after the record ends.
+//
+// Disk control. A write time (every writeInterval, and the run's last time) holds the writeFields
+// (names of the fields the solver writes; an unknown one is an error listing them), the last one
+// every field with writeAllFieldsAtEnd; a restart/ (the binary solver state, 6.5 of the tutorial's 6.8 MB a write time) is added every
+// restartInterval (so at every k-th write time, k = restartInterval / writeInterval) and always at
+// the run's last time, so that a longer endTime resumes from it. Once a write time is completely on
+// disk (core/DeferredPublication: at the next write time, or at the end), the solver removes
+//   - the restart/ folders beyond the newest purgeRestart restarts (purgeRestart 0 keeps all);
+//   - the time directories beyond the newest purgeWrite write times (OpenFOAM's purgeWrite; 0
+//     keeps all), except a time directory that holds a restart purgeRestart keeps (the newest
+//     complete restart is never removed) and the start time 0.
+// Only this run's write times and restarts are removed, and the time the run resumed from (as the
+// oldest of them); the time directories of earlier runs stay. A write time without a restart/
+// removes a restart/ folder that was there (another run's, or an incomplete one), which would
+// otherwise resume a history other than the fields beside it; a time directory left empty by the
+// removal of its restart/ (writeFields ()) goes too.
 
 #include "core/Dictionary.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,12 +79,29 @@ struct SolverSettings {
     std::int64_t logInterval = 1000;
     bool startFromLatestTime = false;
     std::vector<StageSettings> stages;
+    // Disk control (see above).
+    std::int64_t purgeWrite = 0;     // the newest write times kept; 0: all
+    double restartInterval = -1;     // in the units of writeInterval, a whole multiple of it; <= 0: writeInterval
+    std::int64_t purgeRestart = 1;   // the newest restarts kept; 0: all
+    struct FieldSelection {
+        std::vector<std::string> names;
+        std::vector<SourceLocation> where; // of each name, for the error about one the solver does not write
+    };
+    std::optional<FieldSelection> writeFields; // none: every field
+    bool writeAllFieldsAtEnd = true;
 
     /// Read the solver keys of system/controlDict (boundaryConditions and rigidGround are read by
     /// the solver itself).
     static SolverSettings read(const Dictionary& controlDict);
     /// Steps between writes for time step dt.
     std::int64_t writeIntervalSteps(double dt) const;
+    /// Steps between restarts: a whole multiple of writeIntervalSteps(dt), so restarts fall on write times.
+    std::int64_t restartIntervalSteps(double dt) const;
+    /// Which of the fields `available` (the solver's, in its order) an ordinary write time writes;
+    /// a name in writeFields that is not among them is an InputError at that name, listing them.
+    std::vector<bool> fieldsToWrite(const std::vector<std::string>& available) const;
+    /// One line for the log: what a write time holds and what is kept, for time step dt.
+    std::string describeOutput(double dt, const std::vector<std::string>& available) const;
 };
 
 } // namespace periSlide

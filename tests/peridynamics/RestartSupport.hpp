@@ -1,12 +1,35 @@
 #pragma once
-// Shared by the restart and thread-count tests of both correspondence models: the two-stage run
-// they interrupt and resume, and the bit-for-bit comparison of two solver states.
+// Shared by the restart, thread-count and write-control tests: the shaken slope and the two-stage
+// run they interrupt and resume, and the bit-for-bit comparison of two solver states.
 
+#include "Lattice.hpp"
+
+#include "constitutive/LinearElastic.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
 
 #include <gtest/gtest.h>
 
 namespace periSlide::test {
+
+/// An elastic block of nx x ny particles (dx 0.5 m; 60 x 20 is above the parallel threshold) under
+/// gravity with a fixed base row, on the rigid ground y = 0 (friction 0.4), and a short pulse of
+/// ground motion; `cloud` receives its particles.
+inline std::unique_ptr<ExplicitSolver<2>> shakenSlope(ParticleCloud& cloud, int nx = 60, int ny = 20)
+{
+    const double dx = 0.5;
+    cloud = squareLattice(nx, ny, dx);
+    PeridynamicProperties properties;
+    properties.horizon = 3 * dx;
+    auto solver = std::make_unique<ExplicitSolver<2>>(cloud, properties, std::make_unique<LinearElastic>(2500, 30e6, 0.25),
+                                                      Eigen::Vector2d(0, -9.81));
+    std::vector<label> base;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+        if (cloud.positions[i].y() < dx) base.push_back(static_cast<label>(i));
+    solver->boundaryConditions.addFixed(base);
+    solver->ground = RigidGround<2>(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1), 0.4);
+    solver->groundMotion = TimeSeriesTable({0, 0.05, 0.1, 0.2}, {0, 3, -2, 0});
+    return solver;
+}
 
 /// A short geostatic stage (with displacement reset) followed by shaking, to `endTime`.
 inline SolverSettings geostaticThenShaking(double endTime)

@@ -171,16 +171,7 @@ TEST(Solver, EnergyOfUndampedVibrationIsConserved)
 }
 
 namespace {
-std::unique_ptr<ExplicitSolver<2>> shakenSlope(ParticleCloud& cloud)
-{
-    const double dx = 0.5;
-    cloud = test::squareLattice(60, 20, dx); // 1200 particles: above the parallel threshold
-    auto solver = makeSolver(cloud, Eigen::Vector2d(0, -9.81));
-    solver->boundaryConditions.addFixed(where(cloud, [&](const Vector3& X) { return X.y() < dx; }));
-    solver->ground = RigidGround<2>(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1), 0.4);
-    solver->groundMotion = TimeSeriesTable({0, 0.05, 0.1, 0.2}, {0, 3, -2, 0});
-    return solver;
-}
+using test::shakenSlope; // 1200 particles: above the parallel threshold
 
 // The restart of shakenSlope(cloud) at its start, written into dir/restart.
 std::filesystem::path writeStartingRestart(const test::TemporaryDirectory& dir, ParticleCloud& cloud)
@@ -207,7 +198,9 @@ TEST(Solver, RestartIsBitIdentical)
 
     auto first = shakenSlope(cloud);
     first->initialiseAccelerations(Eigen::Vector2d(0, -9.81));
-    first->run(test::geostaticThenShaking(80 * dt), dt, &c, log); // stops inside the shaking stage, writes restart/
+    auto firstSettings = test::geostaticThenShaking(80 * dt);
+    firstSettings.purgeRestart = 0; // every restart kept, for the resume at step 40 too
+    first->run(firstSettings, dt, &c, log); // stops inside the shaking stage, writes restart/
     // Resume inside the shaking stage (step 80) and inside the geostatic stage (step 40).
     for (int from : {80, 40}) {
         auto resumed = shakenSlope(cloud);

@@ -2,7 +2,9 @@
 // a zero-energy stabilisation: `formulation` in constant/peridynamicProperties; Hughes-Winget stress
 // update, velocity Verlet). Reads constant/particles, constant/materialProperties,
 // constant/peridynamicProperties, constant/g, constant/groundMotion (when a stage shakes) and
-// system/controlDict; writes D, U, sigma, damage, failed, the material's output variables and restart/ into every write time.
+// system/controlDict; writes the fields D, U, sigma, damage, failed, the material's output variables
+// (or those of writeFields) into every write time and restart/ into every restartInterval's, keeping
+// what purgeWrite and purgeRestart say (SolverSettings.hpp).
 
 #include "constitutive/ConstitutiveModel.hpp"
 #include "core/Application.hpp"
@@ -75,6 +77,7 @@ template <int Dim> int solve(const Case& c, const ParticleCloud& cloud)
     if (dt > stable && !settings.allowUnstableDeltaT)
         throw InputError(control.entry("deltaT").where, "deltaT " + formatNumber(dt) + " s is above the stable time step " +
                                                             formatNumber(stable) + " s (set allowUnstableDeltaT true to insist)");
+    std::cout << settings.describeOutput(dt, solver.outputFieldNames()) << "\n"; // (an unknown writeFields name stops here)
 
     bool resumed = false;
     if (settings.startFromLatestTime) {
