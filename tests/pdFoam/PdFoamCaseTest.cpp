@@ -1,6 +1,7 @@
 // pdFoam on a small case directory, run as the executable users run: a run 0 -> T at once and a
-// run 0 -> T/2 resumed (startFrom latestTime) to T write bit-identical restart states and fields;
-// bad input stops with a message naming the file and key.
+// run 0 -> T/2 resumed (startFrom latestTime) to T write bit-identical restart states and fields,
+// with and without purging of write times and restarts; bad input stops with a message naming the
+// file and key.
 
 #include "TemporaryDirectory.hpp"
 #include "core/AtomicFile.hpp"
@@ -8,8 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 
 using namespace periSlide;
 
@@ -54,6 +57,13 @@ int runPdFoam(const std::filesystem::path& caseDir, const std::string& logName)
 
 std::string log(const std::filesystem::path& caseDir, const std::string& name) { return readFileToString(caseDir / name); }
 
+std::vector<std::string> timeNames(const std::filesystem::path& caseDir)
+{
+    std::vector<std::string> names;
+    for (const auto& t : Case(caseDir).times()) names.push_back(t.name);
+    return names;
+}
+
 } // namespace
 
 TEST(PdFoam, ResumedRunIsBitIdentical)
@@ -81,6 +91,76 @@ TEST(PdFoam, ResumedRunIsBitIdentical)
     for (const char* part : {"kinetic energy ", " J  max |U| ", " m/s  ETA ", " s"})
         EXPECT_NE(line.find(part), std::string::npos) << line;
     EXPECT_NE(out.find("a = 0 after t = 0.15 s"), std::string::npos) << "the log says what happens after the record";
+}
+
+TEST(PdFoam, PurgedAndResumedRunIsBitIdentical)
+{
+    // purgeWrite 2, a restart every 100 steps (every second write time of 50), D and U only: write
+    // times at 0.1 s apart, restarts at 0.2, 0.4 and each run's end. The straight run 0 -> 0.4 keeps
+    // 0.3 (D U) and 0.4 (every field and the restart). The run 0 -> 0.3 keeps 0.2 (its restart
+    // purged once 0.3's was complete) and 0.3; resumed from 0.3 to 0.4, 0.3's restart goes, and
+    // 0.2, written by the earlier run, stays (as OpenFOAM, a run purges its own write times only).
+    const std::string disk = "purgeWrite 2;\nrestartInterval 100;\nwriteFields (D U);\n";
+    auto files = [](const std::filesystem::path& dir) {
+        std::set<std::string> names;
+        for (const auto& e : std::filesystem::directory_iterator(dir)) names.insert(e.path().filename().string());
+        return names;
+    };
+    using Names = std::vector<std::string>;
+    using Files = std::set<std::string>;
+    const Files all{"D", "U", "sigma", "damage", "failed", "restart"}; // (failed: particleFailure is on by default)
+    test::TemporaryDirectory straight, resumed;
+    writeCase(straight, "0.4", disk);
+    ASSERT_EQ(runPdFoam(straight.path(), "log.pdFoam"), 0) << log(straight.path(), "log.pdFoam");
+    EXPECT_NE(log(straight.path(), "log.pdFoam")
+                  .find("Writing D U every 50 steps (every field at the end), restart/ every 100 steps and at the end; "
+                        "keeping the newest 2 write times and the newest restart\n"),
+              std::string::npos)
+        << log(straight.path(), "log.pdFoam");
+    EXPECT_EQ(timeNames(straight.path()), (Names{"0.3", "0.4"})) << log(straight.path(), "log.pdFoam");
+    EXPECT_EQ(files(straight.path() / "0.3"), (Files{"D", "U"}));
+    EXPECT_EQ(files(straight.path() / "0.4"), all);
+
+    writeCase(resumed, "0.3", disk);
+    ASSERT_EQ(runPdFoam(resumed.path(), "log.first"), 0) << log(resumed.path(), "log.first");
+    EXPECT_EQ(timeNames(resumed.path()), (Names{"0.2", "0.3"})) << log(resumed.path(), "log.first");
+    EXPECT_EQ(files(resumed.path() / "0.2"), (Files{"D", "U"}));
+    EXPECT_EQ(files(resumed.path() / "0.3"), all);
+    writeCase(resumed, "0.4", disk);
+    ASSERT_EQ(runPdFoam(resumed.path(), "log.second"), 0) << log(resumed.path(), "log.second");
+    EXPECT_NE(log(resumed.path(), "log.second").find("Resuming from"), std::string::npos);
+    EXPECT_EQ(timeNames(resumed.path()), (Names{"0.2", "0.3", "0.4"})) << log(resumed.path(), "log.second");
+    EXPECT_EQ(files(resumed.path() / "0.3"), (Files{"D", "U", "sigma", "damage", "failed"}));
+    EXPECT_EQ(files(resumed.path() / "0.4"), all);
+    for (const char* f : {"D", "U", "sigma", "damage", "restart/x", "restart/v", "restart/a", "restart/bondStress",
+                          "restart/bondInternal", "restart/bondIntact", "restart/counters", "restart/restartProperties"}) {
+        const auto a = straight.path() / "0.4" / f, b = resumed.path() / "0.4" / f;
+        EXPECT_EQ(readFileToString(a), readFileToString(b)) << f << " differs between the straight and the resumed run";
+    }
+}
+
+TEST(PdFoam, BadDiskControlIsReportedAtItsLine)
+{
+    // Appended to writeCase's controlDict, the key's line is the number of lines before it plus one.
+    struct Bad {
+        std::string entry, expected;
+    };
+    for (const Bad& bad : std::vector<Bad>{
+             {"writeFields (D stress);\n", "writeFields: this case has no field 'stress'; it writes: D U sigma damage failed"},
+             {"purgeWrite -1;\n", "purgeWrite must be >= 0"},
+             {"restartInterval 75;\n", "restartInterval 75 must be a whole multiple of writeInterval 50 (50, 100, 150, ...)"},
+             {"purgeRestarts 2;\n", "purgeRestarts"},
+         }) {
+        test::TemporaryDirectory dir;
+        writeCase(dir, "0.1", bad.entry);
+        const std::string text = readFileToString(dir.path() / "system/controlDict");
+        const auto line = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find(bad.entry)), '\n') + 1;
+        EXPECT_NE(runPdFoam(dir.path(), "log"), 0) << bad.entry;
+        const std::string out = log(dir.path(), "log");
+        EXPECT_NE(out.find("controlDict:" + std::to_string(line) + ":"), std::string::npos) << bad.entry << out;
+        EXPECT_NE(out.find(bad.expected), std::string::npos) << bad.entry << out;
+        EXPECT_TRUE(timeNames(dir.path()).empty()) << bad.entry << "nothing written";
+    }
 }
 
 TEST(PdFoam, TypoInControlDictIsReported)
