@@ -12,6 +12,7 @@
 #include "core/Dictionary.hpp"
 #include "groundMotion/GroundMotionPreparation.hpp"
 #include "groundMotion/GroundMotionReport.hpp"
+#include "groundMotion/GroundMotionSuite.hpp"
 #include "groundMotion/Integration.hpp"
 #include "groundMotion/PulseClassifier.hpp"
 
@@ -125,27 +126,6 @@ int info(const ArgumentParser& args)
     return failures ? 1 : 0;
 }
 
-std::vector<std::filesystem::path> suiteRecords(const Dictionary& s, const std::filesystem::path& root)
-{
-    std::vector<std::filesystem::path> files;
-    for (const std::string& f : s.getOrDefault<std::vector<std::string>>("records", {}))
-        files.push_back(std::filesystem::path(f).is_relative() ? root / f : std::filesystem::path(f));
-    if (s.found("recordFolder")) {
-        std::filesystem::path folder = s.get<std::string>("recordFolder");
-        if (folder.is_relative()) folder = root / folder;
-        if (!std::filesystem::is_directory(folder)) throw InputError(s.entry("recordFolder").where, "no folder " + folder.string());
-        std::vector<std::filesystem::path> found;
-        for (const auto& e : std::filesystem::directory_iterator(folder)) {
-            std::string ext = e.path().extension().string();
-            std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-            if (ext == ".AT2") found.push_back(e.path());
-        }
-        std::sort(found.begin(), found.end());
-        files.insert(files.end(), found.begin(), found.end());
-    }
-    return files;
-}
-
 } // namespace
 
 int main(int argc, char** argv)
@@ -174,68 +154,15 @@ int main(int argc, char** argv)
             // One prepared motion per member, named after it: constant/groundMotions/<name>.
             const Dictionary& s = dict.subDict("suite");
             for (const char* k : {"motion", "record", "synthetic"}) ignoreSection(dict, k);
-            std::vector<LoadedMotion> members;
-            for (const auto& f : suiteRecords(s, c.root())) {
-                Dictionary r;
-                r.setValue("file", f.string());
-                members.push_back(loadRecordMotion(r, c.root()));
-            }
-            // Every sub-dictionary is a group of synthetic members: count motions, seeds firstSeed...,
-            // named <group>-seed<N> (or <model>-seed<N> for a group called `synthetic`). Each member's
-            // Baker (2007) class, as generated, is checked against the group's expectedClass
-            // (pulse-like for model pulse, non-pulse for stochastic, or any); a member of another class
-            // is flagged (classMismatch flag, the default: written, marked in suiteSummary), skipped
-            // (skip) or replaced by the next unused seed (replace, at most 10 count seeds in all).
-            std::vector<std::string> mismatchNotes(members.size());
-            for (const std::string& group : s.subDictKeys()) {
-                const Dictionary& syn = s.subDict(group);
-                const auto count = syn.get<int>("count");
-                if (count <= 0) throw InputError(syn.entry("count").where, "count must be a positive number of motions");
-                const auto first = syn.getOrDefault<std::uint64_t>("firstSeed", 1);
-                syn.markUsed("seed");
-                const Entry* modelEntry = syn.findEntry("model");
-                const bool pulseModel = modelEntry && modelEntry->values.size() == 1 && modelEntry->values[0].text == "pulse";
-                const std::string expected =
-                    syn.getWordOrDefault("expectedClass", pulseModel ? "pulse-like" : "non-pulse", {"pulse-like", "non-pulse", "any"});
-                const std::string policy = syn.getWordOrDefault("classMismatch", "flag", {"flag", "skip", "replace"});
-                int accepted = 0;
-                for (std::uint64_t seed = first; accepted < count; ++seed) {
-                    if (seed >= first + 10 * static_cast<std::uint64_t>(count))
-                        throw InputError(syn.where(), "suite group " + group + ": only " + std::to_string(accepted) + " of " +
-                                                          std::to_string(count) + " members are " + expected + " in " +
-                                                          std::to_string(10 * count) + " seeds; change its parameters");
-                    LoadedMotion m = loadSyntheticMotion(syn, seed);
-                    if (group != "synthetic") m.name = group + "-seed" + std::to_string(seed);
-                    std::string note;
-                    if (expected != "any") {
-                        const PulseClassification c =
-                            classifyPulse(integrateTrapezoidal(m.acceleration.values, m.acceleration.dt), m.acceleration.dt);
-                        if (toString(c.pulseClass) != expected) {
-                            note = "class mismatch: " + toString(c.pulseClass) + " (PI " + std::to_string(c.pulseIndicator) + ", " +
-                                   c.reason + "), group " + group + " asks " + expected;
-                            std::cout << "    " << m.name << ": " << note
-                                      << (policy == "flag" ? " (flagged)" : policy == "skip" ? " (skipped)" : " (replaced by the next seed)")
-                                      << '\n';
-                            if (policy != "flag") {
-                                if (policy == "skip") ++accepted;
-                                continue;
-                            }
-                        }
-                    }
-                    ++accepted;
-                    members.push_back(std::move(m));
-                    mismatchNotes.push_back(note);
-                }
-            }
+            std::vector<SuiteMember> members = loadGroundMotionSuite(s, c.root(), std::cout, false);
             dict.checkAllKeysUsed("prepareGroundMotion");
-            if (members.empty()) throw InputError(s.where(), "the suite has no members (records, recordFolder or synthetic)");
             std::vector<std::string> lines{infoHeader()};
             for (std::size_t i = 0; i < members.size(); ++i) {
-                std::cout << "Member " << i + 1 << " of " << members.size() << ": " << members[i].name << '\n';
-                const std::string name = members[i].name;
-                const PreparedGroundMotion p = prepareGroundMotion(std::move(members[i]), o.processing, o.direction);
+                const std::string name = members[i].motion.name;
+                std::cout << "Member " << i + 1 << " of " << members.size() << ": " << name << '\n';
+                const PreparedGroundMotion p = prepareGroundMotion(std::move(members[i].motion), o.processing, o.direction);
                 writeOutputs(p, o, c.constant() / "groundMotions" / name, outRoot / name, &lines);
-                if (!mismatchNotes[i].empty()) lines.back() += " | " + mismatchNotes[i];
+                if (!members[i].note.empty()) lines.back() += " | " + members[i].note;
             }
             writeFileAtomically(outRoot / "suiteSummary", [&](std::ostream& os) {
                 for (const auto& l : lines) os << l << '\n';
