@@ -29,6 +29,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(GSL REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
 # The time loop is written for the vector units of the CPU it runs on (AVX2, AVX-512 where there

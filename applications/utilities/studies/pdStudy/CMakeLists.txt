@@ -1,0 +1,1 @@
+periSlide_add_application(pdStudy DEPENDS studies core)

@@ -1,0 +1,50 @@
+// Factor `entry`: one entry of the base case's dictionaries takes each value of a list.
+//
+//     PGA
+//     {
+//         type    entry;
+//         file    "system/prepareGroundMotionDict";   // relative to the case
+//         entry   processing/targetPGA;               // a key path through sub-dictionaries
+//         values  (0.2 0.3 0.4 0.5);
+//         // inMemberName false;    // leave it out of the member names (e.g. zipped with another)
+//     }
+
+#include "studies/StudyFactor.hpp"
+
+namespace periSlide {
+
+namespace {
+
+class EntryFactor : public StudyFactor {
+public:
+    EntryFactor(const std::string& name, const Dictionary& d, const StudyContext& context) : StudyFactor(name, d)
+    {
+        const std::string file = d.get<std::string>("file");
+        const std::string entry = d.get<std::string>("entry");
+        if (!std::filesystem::is_regular_file(context.baseCase / file))
+            throw InputError(d.valueLocation("file"), "factor " + name + ": the base case " + context.baseCase.string() +
+                                                          " has no file " + file);
+        const Entry& values = d.entry("values");
+        if (values.values.size() != 1 || !values.values[0].isList() || values.values[0].items.empty())
+            throw InputError(values.where, "factor " + name + ": values must be a non-empty list, e.g. values (0.2 0.3);");
+        for (const Value& v : values.values[0].items) {
+            FactorLevel l;
+            l.value = valueText(v);
+            l.name = folderSafeName(name + l.value);
+            l.group = l.name;
+            l.edits.push_back({file, entry, l.value});
+            l.record.set("file", Value::string(file));
+            l.record.set("entry", Value::string(entry));
+            l.record.set("value", v.clone());
+            levels_.push_back(std::move(l));
+        }
+    }
+};
+
+const bool registered = StudyFactorRegistry::add(
+    "entry", "one dictionary entry of the base case takes each value of a list",
+    [](const std::string& name, const Dictionary& d, const StudyContext& c) { return std::make_unique<EntryFactor>(name, d, c); });
+
+} // namespace
+
+} // namespace periSlide
