@@ -17,25 +17,35 @@ foreach(entry landslide/seismicSlope:4 validation/gravitySlope:1.5 validation/sa
   set_tests_properties(tutorial_${testName} PROPERTIES TIMEOUT 900 LABELS tutorial)
 endforeach()
 
-# The study tutorials (landslide/pgaSweep, landslide/particleConvergence) run with every sub-case
-# cut at END_TIME seconds; tests/tutorials/runStudy.sh checks their table, since a study case has
-# none of the particles and VTK files that runTutorial.sh looks for in a case.
-foreach(entry landslide/pgaSweep:1 landslide/particleConvergence:1)
+# The study tutorials (tutorials/studies/*) with PERISLIDE_STUDY_SIZE members per group, every member
+# cut at END_TIME s: TUTORIAL:END_TIME:SIZE:MEMBERS.
+foreach(entry studies/monteCarloCohesion:1.2:2:4 studies/groundMotionTypes:1.2:2:4 studies/coupledUncertainty:1.2:2:8
+              studies/pgaSweep:1.2:0:4 studies/particleConvergence:1.2:0:5)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 tutorial)
   list(GET parts 1 endTime)
+  list(GET parts 2 size)
+  list(GET parts 3 members)
+  if(size EQUAL 0)
+    set(size "")
+  endif()
   string(REPLACE "/" "_" testName ${tutorial})
   add_test(NAME tutorial_${testName}
-           COMMAND ${PROJECT_SOURCE_DIR}/tests/tutorials/runStudy.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${tutorial}
-                   ${CMAKE_CURRENT_BINARY_DIR}/runs ${endTime})
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudyTutorial.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${tutorial}
+                   ${CMAKE_CURRENT_BINARY_DIR}/runs ${endTime} "${size}" ${members})
   set_tests_properties(tutorial_${testName} PROPERTIES TIMEOUT 900 LABELS tutorial)
 endforeach()
+# The pulse-like against non-pulse study on the real PEER records of ../shared (skipped without them).
+add_test(NAME tutorial_studies_groundMotionTypes_realRecords
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudyTutorial.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} studies/groundMotionTypes
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs 1.2 "" 12 ${PERISLIDE_SHARED_DIR}/data/ground-motions)
+set_tests_properties(tutorial_studies_groundMotionTypes_realRecords PROPERTIES TIMEOUT 900 LABELS tutorial SKIP_RETURN_CODE 77)
 
 add_test(NAME blockParticles_reportsTyposWithFileAndLine
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/runs)
 
 # Every application answers -help with its options, one line each.
-foreach(app blockParticles renumberParticles pdToVTK pdFoam computeRunout surfaceProfile tabulateRunout pdDictionary)
+foreach(app blockParticles renumberParticles pdToVTK pdFoam computeRunout surfaceProfile pdDictionary pdStudy)
   add_test(NAME ${app}_help COMMAND ${app} -help)
   set_tests_properties(${app}_help PROPERTIES PASS_REGULAR_EXPRESSION "-case DIR +the case folder")
 endforeach()

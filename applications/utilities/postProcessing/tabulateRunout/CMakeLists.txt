@@ -1,1 +1,0 @@
-periSlide_add_application(tabulateRunout DEPENDS postProcessing core)

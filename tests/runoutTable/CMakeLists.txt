@@ -1,1 +1,0 @@
-periSlide_add_test_suite(runoutTable DEPENDS postProcessing core)
