@@ -11,8 +11,11 @@ namespace periSlide {
 std::vector<std::filesystem::path> suiteRecordFiles(const Dictionary& s, const std::filesystem::path& root)
 {
     std::vector<std::filesystem::path> files;
-    for (const std::string& f : s.getOrDefault<std::vector<std::string>>("records", {}))
+    for (const std::string& f : s.getOrDefault<std::vector<std::string>>("records", {})) {
         files.push_back(std::filesystem::absolute(std::filesystem::path(f).is_relative() ? root / f : std::filesystem::path(f)));
+        if (!std::filesystem::is_regular_file(files.back()))
+            throw InputError(s.valueLocation("records"), "records: no file " + files.back().string());
+    }
     if (s.found("recordFolder")) {
         std::filesystem::path folder = s.get<std::string>("recordFolder");
         if (folder.is_relative()) folder = root / folder;

@@ -4,11 +4,12 @@
 //     {
 //         type    entry;
 //         file    "system/prepareGroundMotionDict";   // relative to the case
-//         entry   processing/targetPGA;               // a key path through sub-dictionaries
+//         entry   processing/targetPGA;               // a key path through sub-dictionaries (it must be there)
 //         values  (0.2 0.3 0.4 0.5);
 //         // inMemberName false;    // leave it out of the member names (e.g. zipped with another)
 //     }
 
+#include "core/DictionaryEditor.hpp"
 #include "studies/StudyFactor.hpp"
 
 namespace periSlide {
@@ -24,6 +25,13 @@ public:
         if (!std::filesystem::is_regular_file(context.baseCase / file))
             throw InputError(d.valueLocation("file"), "factor " + name + ": the base case " + context.baseCase.string() +
                                                           " has no file " + file);
+        // The entry must be there: a factor that created a mistyped key in every member would
+        // change nothing and say nothing (settings may create entries, e.g. writeFields).
+        try {
+            entryAtPath(Dictionary::readFile(context.baseCase / file), entry);
+        } catch (const Error& e) {
+            throw InputError(d.valueLocation("entry"), "factor " + name + ": " + e.what());
+        }
         const Entry& values = d.entry("values");
         if (values.values.size() != 1 || !values.values[0].isList() || values.values[0].items.empty())
             throw InputError(values.where, "factor " + name + ": values must be a non-empty list, e.g. values (0.2 0.3);");

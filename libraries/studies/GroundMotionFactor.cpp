@@ -7,7 +7,8 @@
 //     {
 //         type     groundMotion;
 //         groupBy  class;      // class (pulse-like / non-pulse / ambiguous, Baker 2007) | group
-//                              // (the suite's group: "records" or the synthetic group's name) | none
+//                              // (the suite's group: "records" or the synthetic group's name) |
+//                              // motion (each motion its own group) | none
 //         suite
 //         {
 //             // recordFolder "/path/to/PEER/records";   // every .AT2 file in it
@@ -46,7 +47,7 @@ public:
         if (base.found("suite"))
             throw InputError(base.entry("suite").where, "the base case's prepareGroundMotionDict has a suite; a study's groundMotion "
                                                         "factor " + name + " gives the members instead: remove the suite from the base case");
-        const std::string groupBy = d.getWordOrDefault("groupBy", "class", {"class", "group", "none"});
+        const std::string groupBy = d.getWordOrDefault("groupBy", "class", {"class", "group", "motion", "none"});
         std::cout << "Factor " << name << ": loading and classifying the suite's motions ..." << std::endl;
         const std::vector<SuiteMember> members = loadGroundMotionSuite(d.subDict("suite"), context.studyRoot, std::cout);
         for (const SuiteMember& m : members) {
@@ -54,7 +55,7 @@ public:
             l.name = folderSafeName(m.motion.name);
             l.value = m.motion.name;
             const std::string pulseClass = toString(m.classification.pulseClass);
-            l.group = groupBy == "class" ? pulseClass : groupBy == "group" ? m.group : "";
+            l.group = groupBy == "class" ? pulseClass : groupBy == "group" ? m.group : groupBy == "motion" ? l.name : "";
             l.record.set("name", Value::string(m.motion.name));
             l.record.set("suiteGroup", Value::string(m.group));
             l.record.set("pulseClass", Value::word(pulseClass));

@@ -16,16 +16,25 @@ namespace periSlide {
 
 namespace fs = std::filesystem;
 
-std::vector<std::size_t> membersToRun(const fs::path& root, const StudyManifest& manifest, const RunSelection& selection)
+std::vector<std::size_t> membersToRun(const fs::path& root, const StudyManifest& manifest, const RunSelection& selection,
+                                      bool skipRunning, std::ostream* log)
 {
     std::set<std::string> only(selection.only.begin(), selection.only.end());
     for (const auto& name : only) manifest.member(name); // an unknown name is an error here
     std::vector<std::size_t> out;
     for (const auto& m : manifest.members) {
         if (!only.empty() && !only.count(m.name)) continue;
-        const MemberState s = memberState(memberPath(root, m.name));
-        if (s == MemberState::finished) continue;
+        const fs::path dir = memberPath(root, m.name);
+        const MemberState s = memberState(dir);
+        if (s == MemberState::finished) {
+            if (manifest.keep == "summary") trimFinishedMember(dir); // in case a kill came between marking and trimming
+            continue;
+        }
         if (s == MemberState::failed && !selection.retryFailed && only.empty()) continue;
+        if (s == MemberState::running && skipRunning) {
+            if (log) *log << "    " << m.name << " is running in another process: left to it\n";
+            continue;
+        }
         out.push_back(m.index);
     }
     return out;
@@ -100,7 +109,12 @@ int runStudyLocally(const fs::path& root, const StudyManifest& manifest, const R
                 ++done;
                 continue;
             }
-            auto p = MemberProcess::start(dir, options.threads);
+            MemberProcess::NotStarted why;
+            auto p = MemberProcess::start(dir, options.threads, &why);
+            if (!p && why == MemberProcess::NotStarted::finished) {
+                ++done;
+                continue;
+            }
             if (!p) {
                 log << "    " << m.name << " is running in another process: waiting for it" << std::endl;
                 elsewhere.push_back(i);
@@ -116,7 +130,7 @@ int runStudyLocally(const fs::path& root, const StudyManifest& manifest, const R
         while (!active.empty() && (pid = ::waitpid(-1, &status, WNOHANG)) > 0) {
             auto it = active.find(pid);
             if (it == active.end()) continue;
-            const auto& [i, p] = it->second;
+            auto& [i, p] = it->second;
             const auto& m = manifest.members[i];
             const double seconds = monotonicSeconds() - p.startedAt();
             if (p.complete(status, manifest.keep, options.threads)) {

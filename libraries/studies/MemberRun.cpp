@@ -4,7 +4,10 @@
 #include "core/FoamFile.hpp"
 #include "core/TimeDirectories.hpp"
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <utility>
 #include <cmath>
 #include <deque>
 #include <fstream>
@@ -16,6 +19,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+extern char** environ;
+
 namespace periSlide {
 
 namespace fs = std::filesystem;
@@ -26,15 +31,18 @@ fs::path summaryFile(const fs::path& dir) { return dir / "postProcessing" / "stu
 fs::path failedFile(const fs::path& dir) { return dir / "postProcessing" / "study" / "memberFailed"; }
 fs::path lockFile(const fs::path& dir) { return dir / ".pdStudy.lock"; }
 
-/// The lock's file descriptor when it could be taken (held until closed by every process that
-/// inherits it), or -1 when another process holds it.
-int tryLock(const fs::path& dir)
+/// The lock's file descriptor (close-on-exec) when it could be taken, or -1 when another process
+/// holds it. A file system without flock locks is an error, not a member "running elsewhere".
+int tryLock(const fs::path& dir, int operation = LOCK_EX)
 {
-    const int fd = ::open(lockFile(dir).c_str(), O_RDWR | O_CREAT, 0644);
+    const int fd = ::open(lockFile(dir).c_str(), (operation == LOCK_EX ? O_RDWR | O_CREAT : O_RDONLY) | O_CLOEXEC, 0644);
     if (fd < 0) throw IOError(lockFile(dir).string(), "cannot open the member's lock file");
-    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    if (::flock(fd, operation | LOCK_NB) != 0) {
+        const int error = errno;
         ::close(fd);
-        return -1;
+        if (error == EWOULDBLOCK) return -1;
+        throw IOError(lockFile(dir).string(), std::string("cannot lock it (") + std::strerror(error) +
+                                                  "): the study's file system must support flock (NFS with lockd, Lustre with -o flock)");
     }
     return fd;
 }
@@ -42,7 +50,9 @@ int tryLock(const fs::path& dir)
 bool lockedElsewhere(const fs::path& dir)
 {
     if (!fs::exists(lockFile(dir))) return false;
-    const int fd = tryLock(dir);
+    // A shared lock tells without taking the member from a runner that starts it meanwhile for
+    // long: that runner's exclusive try fails once and it tries again.
+    const int fd = tryLock(dir, LOCK_SH);
     if (fd < 0) return true;
     ::close(fd);
     return false;
@@ -61,8 +71,8 @@ std::string tail(const fs::path& file, int lines)
     return out;
 }
 
-/// Remove what a finished member need not keep: every time directory but the latest, the latest's
-/// restart/, the ground-motion table (prepareGroundMotion makes it again).
+} // namespace
+
 void trimFinishedMember(const fs::path& dir)
 {
     const auto times = listTimeDirectories(dir);
@@ -70,9 +80,11 @@ void trimFinishedMember(const fs::path& dir)
         if (times[i].value != 0) fs::remove_all(dir / times[i].name);
     if (!times.empty()) fs::remove_all(dir / times.back().name / "restart");
     fs::remove(dir / "constant" / "groundMotion");
+    // The motion's processed histories and spectra (2.5 MB for the seismic slope's, the same in
+    // every member that has the motion); its summary (intensity measures, pulse class) and figure stay.
+    for (const char* f : {"timeHistory", "fourierSpectrum", "pulseDecomposition"})
+        fs::remove(dir / "postProcessing" / "groundMotion" / f);
 }
-
-} // namespace
 
 const char* toString(MemberState s)
 {
@@ -118,41 +130,88 @@ std::string formatDuration(double seconds)
     return buf;
 }
 
-std::optional<MemberProcess> MemberProcess::start(const fs::path& dir, int threads)
+std::optional<MemberProcess> MemberProcess::start(const fs::path& dir, int threads, NotStarted* why)
 {
     if (!fs::is_regular_file(dir / "Allrun")) throw Error("the member case " + dir.string() + " has no Allrun");
     const int lock = tryLock(dir);
-    if (lock < 0) return std::nullopt;
+    if (lock < 0) {
+        if (why) *why = NotStarted::runningElsewhere;
+        return std::nullopt;
+    }
+    if (fs::exists(summaryFile(dir))) { // finished by another runner since the caller looked
+        ::close(lock);
+        if (why) *why = NotStarted::finished;
+        return std::nullopt;
+    }
     fs::remove(failedFile(dir));
-    const fs::path log = dir / "log.Allrun";
+    // Everything the child needs is made before the fork: between fork and exec only
+    // async-signal-safe calls (the parent may have other threads, e.g. MPI's).
+    const std::string dirText = dir.string();
+    std::vector<std::string> environment;
+    const std::string threadsEntry = "OMP_NUM_THREADS=" + std::to_string(threads);
+    for (char** e = environ; *e; ++e)
+        if (std::strncmp(*e, "OMP_NUM_THREADS=", 16) != 0) environment.emplace_back(*e);
+    environment.push_back(threadsEntry);
+    std::vector<char*> envp;
+    for (auto& e : environment) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    char shell[] = "/bin/sh", script[] = "./Allrun";
+    char* argv[] = {shell, script, nullptr};
+
     const pid_t pid = ::fork();
     if (pid < 0) {
         ::close(lock);
         throw Error("cannot start the member " + dir.string() + " (fork failed)");
     }
     if (pid == 0) {
-        // The child: the lock stays open (it is inherited by everything the Allrun starts).
-        if (::chdir(dir.c_str()) != 0) ::_exit(126);
+        // The child keeps the lock open across exec: everything the Allrun starts holds it.
+        const int flags = ::fcntl(lock, F_GETFD);
+        if (flags < 0 || ::fcntl(lock, F_SETFD, flags & ~FD_CLOEXEC) < 0) ::_exit(126);
+        if (::chdir(dirText.c_str()) != 0) ::_exit(126);
         const int out = ::open("log.Allrun", O_WRONLY | O_CREAT | O_APPEND, 0644);
         if (out < 0) ::_exit(126);
         ::dup2(out, STDOUT_FILENO);
         ::dup2(out, STDERR_FILENO);
         ::close(out);
         const int devNull = ::open("/dev/null", O_RDONLY);
-        if (devNull >= 0) ::dup2(devNull, STDIN_FILENO);
-        ::setenv("OMP_NUM_THREADS", std::to_string(threads).c_str(), 1);
-        ::execl("/bin/sh", "sh", "./Allrun", static_cast<char*>(nullptr));
+        if (devNull >= 0) {
+            ::dup2(devNull, STDIN_FILENO);
+            ::close(devNull);
+        }
+        ::execve(shell, argv, envp.data());
         ::_exit(127);
     }
-    ::close(lock);
     MemberProcess p;
     p.pid_ = pid;
+    p.lock_ = lock;
     p.dir_ = dir;
     p.started_ = monotonicSeconds();
     return p;
 }
 
-bool MemberProcess::complete(int waitStatus, const std::string& keep, int threads) const
+MemberProcess::MemberProcess(MemberProcess&& o) noexcept
+    : pid_(o.pid_), lock_(std::exchange(o.lock_, -1)), dir_(std::move(o.dir_)), started_(o.started_)
+{
+}
+
+MemberProcess& MemberProcess::operator=(MemberProcess&& o) noexcept
+{
+    if (this != &o) {
+        if (lock_ >= 0) ::close(lock_);
+        pid_ = o.pid_;
+        lock_ = std::exchange(o.lock_, -1);
+        dir_ = std::move(o.dir_);
+        started_ = o.started_;
+    }
+    return *this;
+}
+
+MemberProcess::~MemberProcess()
+{
+    if (lock_ >= 0) ::close(lock_);
+}
+
+bool MemberProcess::complete(int waitStatus, const std::string& keep, int threads)
 {
     const double seconds = monotonicSeconds() - started_;
     const bool exited = WIFEXITED(waitStatus);
@@ -164,34 +223,48 @@ bool MemberProcess::complete(int waitStatus, const std::string& keep, int thread
     else if (!fs::exists(runout)) why = "its Allrun succeeded but wrote no " + runout.string() + " (computeRunout)";
     FoamFileHeader h;
     h.location = "postProcessing/study";
-    if (!why.empty()) {
+    bool finished = false;
+    if (why.empty()) {
+        try {
+            Dictionary d = readDictionaryFile(runout);
+            d.remove("FoamFile");
+            d.setValue("wallTime", seconds);
+            d.setValue("threads", threads);
+            char host[256] = {};
+            ::gethostname(host, sizeof host - 1);
+            d.set("host", Value::string(host));
+            h.object = "memberSummary";
+            writeDictionaryFile(summaryFile(dir_), d, h);
+            finished = true;
+        } catch (const Error& e) {
+            why = std::string("its summary could not be made: ") + e.what();
+        }
+    }
+    if (!finished) {
         Dictionary d;
         d.set("reason", Value::string(why));
         d.setValue("exitStatus", code);
         d.setValue("wallTime", seconds);
         h.object = "memberFailed";
-        writeDictionaryFile(failedFile(dir_), d, h);
-        return false;
+        try {
+            writeDictionaryFile(failedFile(dir_), d, h);
+        } catch (const Error&) {
+            // Nothing more to do: without a marker the member is pending or interrupted, and runs again.
+        }
     }
-    Dictionary d = readDictionaryFile(runout);
-    d.remove("FoamFile");
-    d.setValue("wallTime", seconds);
-    d.setValue("threads", threads);
-    char host[256] = {};
-    ::gethostname(host, sizeof host - 1);
-    d.set("host", Value::string(host));
-    h.object = "memberSummary";
-    writeDictionaryFile(summaryFile(dir_), d, h);
-    if (keep == "summary") trimFinishedMember(dir_);
-    return true;
+    ::close(std::exchange(lock_, -1));
+    if (finished && keep == "summary") trimFinishedMember(dir_);
+    return finished;
 }
 
 MemberState runMemberNow(const fs::path& dir, int threads, const std::string& keep)
 {
     while (true) {
         if (fs::exists(summaryFile(dir))) return MemberState::finished;
-        auto p = MemberProcess::start(dir, threads);
+        MemberProcess::NotStarted why;
+        auto p = MemberProcess::start(dir, threads, &why);
         if (!p) {
+            if (why == MemberProcess::NotStarted::finished) return MemberState::finished;
             std::this_thread::sleep_for(std::chrono::seconds(1));
             continue;
         }

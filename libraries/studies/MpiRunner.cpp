@@ -11,6 +11,7 @@
 #include <optional>
 #include <thread>
 
+#include <sched.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -40,9 +41,15 @@ int runStudyWithMpi(const fs::path& root, const StudyManifest& manifest, const R
     MPI_Comm_size(MPI_COMM_WORLD, &size);
     const std::string me = "[rank " + std::to_string(rank) + "] ";
     int failures = 0;
+    try {
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        if (::sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) < threads)
+            log << me << "note: this rank may use " << CPU_COUNT(&set) << " core(s) for members of " << threads
+                << " threads (mpirun binds each rank to a core by default: mpirun --bind-to none)" << std::endl;
 
     if (rank == 0) {
-        const std::vector<std::size_t> selected = membersToRun(root, manifest, selection);
+        const std::vector<std::size_t> selected = membersToRun(root, manifest, selection, true, &log);
         log << "Running " << selected.size() << " of " << manifest.members.size() << " members on " << size << " MPI ranks, "
             << threads << " thread" << (threads > 1 ? "s" : "") << " each" << std::endl;
         std::size_t next = 0, done = 0;
@@ -63,10 +70,12 @@ int runStudyWithMpi(const fs::path& root, const StudyManifest& manifest, const R
             if (!own && next < selected.size()) {
                 ownIndex = selected[next++];
                 const fs::path dir = memberPath(root, manifest.members[ownIndex].name);
-                own = MemberProcess::start(dir, threads);
-                if (!own) {
-                    // Running elsewhere: wait for it and run it here (it resumes or is found finished).
-                    note(ownIndex, runMemberNow(dir, threads, manifest.keep) == MemberState::finished, 0);
+                MemberProcess::NotStarted why;
+                own = MemberProcess::start(dir, threads, &why);
+                if (!own && why == MemberProcess::NotStarted::finished) {
+                    note(ownIndex, true, 0);
+                } else if (!own) {
+                    log << me << manifest.members[ownIndex].name << " started in another process meanwhile: left to it" << std::endl;
                 } else {
                     log << me << "started " << manifest.members[ownIndex].name << std::endl;
                 }
@@ -109,6 +118,11 @@ int runStudyWithMpi(const fs::path& root, const StudyManifest& manifest, const R
             r.index = assign;
             r.failed = runMemberNow(dir, threads, manifest.keep) == MemberState::finished ? 0 : 1;
         }
+    }
+    } catch (const std::exception& e) {
+        // One rank's error would leave the others waiting for it: end them all.
+        log << me << "--> FATAL ERROR: " << e.what() << std::endl;
+        MPI_Abort(MPI_COMM_WORLD, 1);
     }
     MPI_Bcast(&failures, 1, MPI_INT, 0, MPI_COMM_WORLD);
     MPI_Finalize();

@@ -15,19 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// "0-3,5,7-9": the indices as Slurm's --array ranges.
-std::string arraySpec(const std::vector<std::size_t>& indices)
-{
-    std::string out;
-    for (std::size_t k = 0; k < indices.size();) {
-        std::size_t j = k;
-        while (j + 1 < indices.size() && indices[j + 1] == indices[j] + 1) ++j;
-        out += (out.empty() ? "" : ",") + std::to_string(indices[k]) + (j > k ? "-" + std::to_string(indices[j]) : "");
-        k = j + 1;
-    }
-    return out;
-}
-
 std::string shellQuoted(const std::string& s)
 {
     std::string out = "'";
@@ -48,7 +35,7 @@ fs::path runStudyWithSlurm(const fs::path& rootIn, const StudyManifest& manifest
                            const SlurmOptions& o, std::ostream& log)
 {
     const fs::path root = fs::absolute(rootIn).lexically_normal();
-    const std::vector<std::size_t> selected = membersToRun(root, manifest, selection);
+    const std::vector<std::size_t> selected = membersToRun(root, manifest, selection, true, &log);
     if (selected.empty()) {
         log << "Every member is finished (or failed: -retryFailed); nothing to submit\n";
         return {};
@@ -59,13 +46,20 @@ fs::path runStudyWithSlurm(const fs::path& rootIn, const StudyManifest& manifest
     const fs::path dir = root / "slurm";
     fs::create_directories(dir);
     const fs::path script = dir / "pdStudy.sbatch";
-    std::string array = arraySpec(selected);
+    // The array's tasks name their members through slurm/members (task i: line i + 1), so that a
+    // study made anew while the array waits in the queue cannot renumber what the tasks run, and
+    // the array is as long as the members left to run (Slurm's MaxArraySize, 1001 by default).
+    const fs::path members = dir / "members";
+    writeFileAtomically(members, [&](std::ostream& os) {
+        for (const std::size_t i : selected) os << manifest.members[i].name << "\n";
+    });
+    std::string array = "0-" + std::to_string(selected.size() - 1);
     if (o.maxConcurrent > 0) array += "%" + std::to_string(o.maxConcurrent);
     writeFileAtomically(script, [&](std::ostream& os) {
         os << "#!/bin/sh\n"
            << "# Made by pdStudy run -slurm: one member of the study " << manifest.studyName
-           << " per task of a Slurm job array (the\n"
-           << "# array index is the member's index in studyManifest). Submitting it again runs only what is not finished:\n"
+           << " per task of a Slurm job array (task i runs\n"
+           << "# the member on line i + 1 of " << members.string() << "). To run what is not finished after it:\n"
            << "# pdStudy -case " << root.string() << " run -slurm -submit\n"
            << "#SBATCH --job-name=pdStudy-" << manifest.studyName << "\n"
            << "#SBATCH --array=" << array << "\n"
@@ -75,11 +69,11 @@ fs::path runStudyWithSlurm(const fs::path& rootIn, const StudyManifest& manifest
         if (!o.partition.empty()) os << "#SBATCH --partition=" << o.partition << "\n";
         if (!o.timeLimit.empty()) os << "#SBATCH --time=" << o.timeLimit << "\n";
         if (!o.memoryPerTask.empty()) os << "#SBATCH --mem=" << o.memoryPerTask << "\n";
-        os << "export PERISLIDE_BUILD_DIR=" << shellQuoted(buildDir) << "\n"
-           << ". " << shellQuoted(periSlideDir + "/etc/bashrc") << "\n"
+        os << "export PERISLIDE_DIR=" << shellQuoted(periSlideDir) << " PERISLIDE_BUILD_DIR=" << shellQuoted(buildDir) << "\n"
+           << ". \"$PERISLIDE_DIR/etc/bashrc\"\n"
            << "export OMP_NUM_THREADS=" << o.threads << "\n"
-           << "exec pdStudy -case " << shellQuoted(root.string()) << " runMember -index \"$SLURM_ARRAY_TASK_ID\" -threads "
-           << o.threads << "\n";
+           << "member=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " << shellQuoted(members.string()) << ")\n"
+           << "exec pdStudy -case " << shellQuoted(root.string()) << " runMember -member \"$member\" -threads " << o.threads << "\n";
     });
     fs::permissions(script, fs::perms::owner_exec, fs::perm_options::add);
     log << "Wrote " << script.string() << ": " << selected.size() << " members, --array=" << array << ", " << o.threads
@@ -100,14 +94,17 @@ fs::path runStudyWithSlurm(const fs::path& rootIn, const StudyManifest& manifest
     while (std::fgets(buf.data(), buf.size(), pipe)) output += buf.data();
     const int status = ::pclose(pipe);
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    std::istringstream first(output);
+    // --parsable prints "id" or "id;cluster"; warnings may come before it.
     std::string jobId;
-    std::getline(first, jobId);
-    if (!ok && (!o.wait || jobId.empty() || jobId.find_first_not_of("0123456789;") != std::string::npos))
-        throw Error("sbatch failed:\n" + output);
+    std::istringstream lines(output);
+    for (std::string line; std::getline(lines, line) && jobId.empty();) {
+        const std::string id = line.substr(0, line.find(';'));
+        if (!id.empty() && id.find_first_not_of("0123456789") == std::string::npos) jobId = id;
+    }
+    if (jobId.empty()) throw Error("sbatch failed:\n" + output);
     log << "Submitted job array " << jobId << (o.wait ? " and waited for it" : "") << "; pdStudy -case " << root.string()
         << " status shows its members\n";
-    if (!ok) log << "sbatch --wait: some array tasks failed (pdStudy status lists them)\n";
+    if (!ok) throw Error("sbatch --wait: some array tasks failed (pdStudy -case " + root.string() + " status lists them)");
     return script;
 }
 

@@ -177,24 +177,25 @@ std::size_t Study::createMembers(std::ostream& log) const
 {
     const fs::path cases = root_ / "cases";
     fs::create_directories(cases);
-    std::size_t made = 0;
+    // Every member that exists is checked first, so that a refusal leaves the study as it was.
     std::set<std::string> known;
     for (const auto& m : manifest_.members) {
         known.insert(m.name);
         const fs::path dest = memberPath(root_, m.name);
-        const std::string inputs = inputsText(m);
-        if (fs::exists(dest)) {
-            const fs::path stamp = dest / "system" / "studyMember";
-            // The stamp is written with a FoamFile header; compare the entries after it.
-            Dictionary written = fs::exists(stamp) ? readDictionaryFile(stamp) : Dictionary();
-            written.remove("FoamFile");
-            std::ostringstream os;
-            written.write(os);
-            if (os.str() != inputs)
-                throw Error("the member case " + dest.string() + " exists with other inputs than system/studyDict gives now (see its "
-                            "system/studyMember); remove it (or the whole cases/ folder) to make it again");
-            continue;
-        }
+        if (!fs::exists(dest)) continue;
+        const fs::path stamp = dest / "system" / "studyMember";
+        Dictionary written = fs::exists(stamp) ? readDictionaryFile(stamp) : Dictionary();
+        written.remove("FoamFile"); // the stamp has a header; compare what follows it
+        std::ostringstream os;
+        written.write(os);
+        if (os.str() != inputsText(m))
+            throw Error("the member case " + dest.string() + " exists with other inputs than system/studyDict gives now (see its "
+                        "system/studyMember); remove it (or the whole cases/ folder) to make it again");
+    }
+    std::size_t made = 0;
+    for (const auto& m : manifest_.members) {
+        const fs::path dest = memberPath(root_, m.name);
+        if (fs::exists(dest)) continue;
         const fs::path tmp = cases / ("." + m.name + ".creating");
         fs::remove_all(tmp);
         copyCaseInputs(manifest_.baseCase, tmp, allrun_);

@@ -95,8 +95,16 @@ std::size_t collectStudy(const fs::path& root, std::ostream& log)
         if (levels.size() >= 3) options.sweptFactor = manifest.numericFactors.front();
     }
     const fs::path dir = root / "postProcessing" / "study";
-    writeStudyStatistics(dir, results, options.statistics, log);
-    writeStudyFigures(dir, results, options, log);
+    try {
+        writeStudyStatistics(dir, results, options.statistics, log);
+        writeStudyFigures(dir, results, options, log);
+    } catch (const InputError&) {
+        throw;
+    } catch (const Error& e) {
+        // A figure asked for what the members do not have (a scalar, a factor): say where it was asked.
+        if (!studyDict.found("collect")) throw;
+        throw InputError(studyDict.subDict("collect").where(), e.what());
+    }
     return results.members.size();
 }
 

@@ -32,6 +32,7 @@ Dictionary memberInputs(const StudyMemberSpec& m)
     std::vector<Value> edits;
     for (const auto& e : m.edits) edits.push_back(editValue(e));
     d.set("edits", Value::list(std::move(edits)));
+    d.addSubDict("inputs", m.record.clone());
     return d;
 }
 
@@ -54,7 +55,6 @@ void StudyManifest::write(const std::filesystem::path& root) const
         const Dictionary inputs = memberInputs(m);
         for (const Entry& e : inputs.entries())
             if (e.key != "name") e.isDictionary() ? (void)md.addSubDict(e.key, e.dict->clone()) : md.set(e.key, e.values);
-        md.addSubDict("inputs", m.record.clone());
         all.addSubDict(m.name, std::move(md));
     }
     d.addSubDict("members", std::move(all));

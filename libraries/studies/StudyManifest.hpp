@@ -43,7 +43,7 @@ struct StudyManifest {
 };
 
 /// A member's inputs as a dictionary (what `system/studyMember` of its case holds): name, group,
-/// factors, edits (not its index: a study given more levels numbers its members anew, and a member
+/// factors, edits and the factors' records (record checksums, seeds; not its index: a study given more levels numbers its members anew, and a member
 /// whose inputs are the same is kept).
 Dictionary memberInputs(const StudyMemberSpec& m);
 

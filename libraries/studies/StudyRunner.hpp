@@ -23,8 +23,11 @@ struct RunSelection {
     std::vector<std::string> only;            // only these members (empty: all)
 };
 
-/// The indices of the members to run: not finished, not failed (unless retryFailed), in order.
-std::vector<std::size_t> membersToRun(const std::filesystem::path& root, const StudyManifest& manifest, const RunSelection& selection);
+/// The indices of the members to run: not finished, not failed (unless retryFailed), not running
+/// in another process when `skipRunning` (said on `log`), in order. Finished members of a
+/// `keep summary` study are trimmed on the way.
+std::vector<std::size_t> membersToRun(const std::filesystem::path& root, const StudyManifest& manifest, const RunSelection& selection,
+                                      bool skipRunning = false, std::ostream* log = nullptr);
 
 struct LocalRunOptions {
     int workers = 1;

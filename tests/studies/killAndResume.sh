@@ -12,7 +12,7 @@ work=$3/killAndResume
 rm -rf "$work"
 mkdir -p "$work"
 for name in whole killed; do
-    writeSmallStudy "$work/$name" ""
+    writeSmallStudy "$work/$name" 'restarts { file "system/controlDict"; entry purgeRestart; value 0; }'
     (cd "$work/$name" && pdStudy create -endTime 3 > log.create) || fail "pdStudy create failed"
 done
 (cd "$work/whole" && pdStudy run -workers 1 -threads 1 > log.run && pdStudy collect > log.collect) || fail "the whole run failed"
@@ -29,7 +29,7 @@ until [ -f "cases/$second/1.2/restart/restartProperties" ]; do
     waited=$((waited + 1))
     [ "$waited" -lt 1500 ] || fail "member $second never reached t = 1.2 s"
 done
-kill -9 -- "-$runner"
+/bin/kill -s KILL -- "-$runner"
 wait "$runner" 2>/dev/null || true
 sleep 0.5
 state=$(pdStudy status | sed -n "s/.* $second  \[.*\]  \([a-z]*\)$/\1/p")

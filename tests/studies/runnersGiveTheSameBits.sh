@@ -36,5 +36,7 @@ assert len(values) == 4, values
 assert abs(mean - statistics.mean(values)) <= 1e-12 * abs(mean), (mean, statistics.mean(values))
 assert max(values) > min(values), values
 PY
+else
+    echo "$testName: python3 is missing: the mean is not checked against its statistics module"
 fi
 echo "$testName: OK (mean final run-out $all m)"

@@ -20,7 +20,8 @@ done
 (cd "$work/local" && pdStudy run -workers 1 -threads 1 > log.run && pdStudy collect > log.collect) || fail "the local run failed"
 
 cd "$work/slurm"
-pdStudy run -slurm -submit -wait -threads 1 -maxConcurrent 2 -timeLimit 00:10:00 > log.run 2>&1 ||
+# --export=NONE: the script must set up its own environment (as on clusters that start jobs clean).
+pdStudy run -slurm -submit -wait -threads 1 -maxConcurrent 2 -timeLimit 00:10:00 -sbatchOptions --export=NONE > log.run 2>&1 ||
     fail "the job array failed: $(cat log.run; tail -n 20 slurm/*.out 2>/dev/null)"
 grep -q "^#SBATCH --array=0-3%2$" slurm/pdStudy.sbatch || fail "the script's array is not 0-3%2: $(grep array slurm/pdStudy.sbatch)"
 grep -q "Submitted job array [0-9]" log.run || fail "no job id in log.run"

@@ -34,6 +34,7 @@ fail() { echo "$testName: $*" >&2; exit 1; }
 
 sameResults()
 {
+    [ "$(ls "$1/cases")" = "$(ls "$2/cases")" ] || fail "$1 and $2 have other members: $(ls "$1/cases") / $(ls "$2/cases")"
     _n=0
     for _m in "$1"/cases/*/; do
         _m=$(basename "$_m")

@@ -22,9 +22,21 @@
 #include <sstream>
 #include <thread>
 
+#include <sched.h>
+
 using namespace periSlide;
 
 namespace {
+
+/// The cores this process may use (its affinity: a Slurm allocation, taskset, a container), not
+/// the machine's.
+int usableCores()
+{
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+    return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 int positiveOption(const ArgumentParser& args, const std::string& name, int fallback)
 {
@@ -88,7 +100,7 @@ int main(int argc, char** argv)
         const std::filesystem::path root = args.casePath();
         if (command != "runMember" && !args.found("parallel")) args.printBanner(std::cout);
 
-        const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        const int cores = usableCores();
         const LocalRunOptions defaults = defaultLocalRunOptions(cores);
         RunSelection selection;
         selection.retryFailed = args.found("retryFailed");
