@@ -34,7 +34,8 @@ std::string environmentOrError(const char* name)
 fs::path runStudyWithSlurm(const fs::path& rootIn, const StudyManifest& manifest, const RunSelection& selection,
                            const SlurmOptions& o, std::ostream& log)
 {
-    const fs::path root = fs::absolute(rootIn).lexically_normal();
+    fs::path root = fs::absolute(rootIn).lexically_normal();
+    if (root.filename().empty()) root = root.parent_path(); // "study/" from "study/."
     const std::vector<std::size_t> selected = membersToRun(root, manifest, selection, true, &log);
     if (selected.empty()) {
         log << "Every member is finished (or failed: -retryFailed); nothing to submit\n";

@@ -38,7 +38,7 @@ endforeach()
 # The pulse-like against non-pulse study on the real PEER records of ../shared (skipped without them).
 add_test(NAME tutorial_studies_groundMotionTypes_realRecords
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudyTutorial.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} studies/groundMotionTypes
-                 ${CMAKE_CURRENT_BINARY_DIR}/runs 1.2 "" 12 ${PERISLIDE_SHARED_DIR}/data/ground-motions)
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs 1.2 "" 10 ${PERISLIDE_SHARED_DIR}/data/ground-motions)
 set_tests_properties(tutorial_studies_groundMotionTypes_realRecords PROPERTIES TIMEOUT 900 LABELS tutorial SKIP_RETURN_CODE 77)
 
 add_test(NAME blockParticles_reportsTyposWithFileAndLine

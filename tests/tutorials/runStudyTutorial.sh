@@ -2,7 +2,7 @@
 # runStudyTutorial.sh SOURCE BUILD TUTORIAL WORK END_TIME SIZE MEMBERS [RECORDS]: run a study tutorial
 # (tutorials/studies/*) in a copy as a user would, with PERISLIDE_STUDY_SIZE=SIZE members per group
 # and every member cut at END_TIME s (PERISLIDE_END_TIME); with RECORDS (a folder of PEER .AT2
-# files), the ground-motion suite is that folder's records instead of the synthetic groups.
+# files), the ground-motion suite is that folder's PEER records (RSN*.AT2) instead of the synthetic groups.
 # Checks what the study promises: MEMBERS members made and finished, each a case that ran to
 # END_TIME; the statistics dictionary counts them all; the tables and, where gnuplot is, the
 # figures are there; running Allrun again runs no member again; Allclean removes what it made.
@@ -21,7 +21,10 @@ if [ -n "$records" ]; then
     for group in $(pdDictionary system/studyDict -entry factors/motion/suite -keywords); do
         pdDictionary system/studyDict -entry "factors/motion/suite/$group" -remove
     done
-    pdDictionary system/studyDict -entry factors/motion/suite/recordFolder -add "\"$records\""
+    # The folder's PEER NGA-West2 records (RSN*.AT2; it holds files in other formats too).
+    list=""
+    for f in "$records"/RSN*.AT2; do list="$list \"$f\""; done
+    pdDictionary system/studyDict -entry factors/motion/suite/records -add "($list )"
 fi
 export PERISLIDE_END_TIME=$endTime PERISLIDE_STUDY_SIZE=$size
 ./Allrun
