@@ -12,7 +12,7 @@ std::vector<std::filesystem::path> suiteRecordFiles(const Dictionary& s, const s
 {
     std::vector<std::filesystem::path> files;
     for (const std::string& f : s.getOrDefault<std::vector<std::string>>("records", {})) {
-        files.push_back(std::filesystem::absolute(std::filesystem::path(f).is_relative() ? root / f : std::filesystem::path(f)));
+        files.push_back(std::filesystem::absolute(std::filesystem::path(f).is_relative() ? root / f : std::filesystem::path(f)).lexically_normal());
         if (!std::filesystem::is_regular_file(files.back()))
             throw InputError(s.valueLocation("records"), "records: no file " + files.back().string());
     }
@@ -24,7 +24,7 @@ std::vector<std::filesystem::path> suiteRecordFiles(const Dictionary& s, const s
         for (const auto& e : std::filesystem::directory_iterator(folder)) {
             std::string ext = e.path().extension().string();
             std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-            if (ext == ".AT2") found.push_back(std::filesystem::absolute(e.path()));
+            if (ext == ".AT2") found.push_back(std::filesystem::absolute(e.path()).lexically_normal());
         }
         std::sort(found.begin(), found.end());
         if (found.empty()) throw InputError(s.entry("recordFolder").where, "no .AT2 file in " + folder.string());

@@ -1,0 +1,218 @@
+// The factors' levels set what they say in a member case: the cohesion field's realisations,
+// overrides, uniform field and the realisations nearest the mean of an earlier study; the
+// ground-motion factor's members, whose case dictionaries give back exactly the motion the study
+// classified (synthetic: the same values bit for bit) or the record file with its checksum.
+
+#include "TemporaryDirectory.hpp"
+#include "core/AtomicFile.hpp"
+#include "core/DictionaryEditor.hpp"
+#include "core/FoamFile.hpp"
+#include "groundMotion/GroundMotionSource.hpp"
+#include "studies/MemberRun.hpp"
+#include "studies/RecordChecksum.hpp"
+#include "studies/Study.hpp"
+#include "studies/StudyDesign.hpp"
+#include "studies/StudyRunner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace periSlide;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A base case with the dictionaries the factors edit, and a study folder beside it.
+struct Base {
+    test::TemporaryDirectory dir;
+    fs::path study = dir.path() / "study";
+    Base()
+    {
+        dir.write("base/system/controlDict", "endTime 38;\n");
+        dir.write("base/system/setCohesionFieldDict", "mode random;\nCoV 0.2;\nseed 2024;\nrealization 0;\n");
+        dir.write("base/system/prepareGroundMotionDict",
+                  "motion synthetic;\nsynthetic { model stochastic; seed 2; deltaT 0.005; duration 20; }\n"
+                  "record { file \"records/none.AT2\"; format auto; }\nprocessing { targetPGA 0.3; }\n");
+        dir.write("base/Allrun", "#!/bin/sh\nexit 0\n");
+    }
+    StudyManifest make(const std::string& factors, const std::string& extra = "") const
+    {
+        dir.write("study/system/studyDict", "baseCase \"../base\";\n" + extra + "factors\n{\n" + factors + "\n}\n");
+        std::ostringstream log;
+        const Study s = Study::read(study, {}, log);
+        s.createMembers(log);
+        return s.manifest();
+    }
+    std::string member(const std::string& name, const std::string& file) const
+    {
+        return readFileToString(memberPath(study, name) / file);
+    }
+};
+
+std::vector<std::string> names(const StudyManifest& m)
+{
+    std::vector<std::string> out;
+    for (const auto& member : m.members) out.push_back(member.name);
+    return out;
+}
+
+} // namespace
+
+TEST(StudyFactor, CohesionFieldRealisationsWithOverridesAndTheUniformField)
+{
+    Base b;
+    const StudyManifest m = b.make("field { type cohesionField; first 8; count 3; set { CoV 0.5; } }");
+    EXPECT_EQ(names(m), (std::vector<std::string>{"field008", "field009", "field010"}));
+    EXPECT_EQ(b.member("field010", "system/setCohesionFieldDict"), "mode random;\nCoV 0.5;\nseed 2024;\nrealization 10;\n");
+    Base u;
+    const StudyManifest mu = u.make("field { type cohesionField; uniform true; }");
+    EXPECT_EQ(names(mu), std::vector<std::string>{"fieldUniform"});
+    EXPECT_EQ(u.member("fieldUniform", "system/setCohesionFieldDict"), "mode uniform;\nCoV 0.2;\nseed 2024;\nrealization 0;\n");
+    EXPECT_THROW(u.make("field { type cohesionField; uniform true; count 3; }"), InputError);
+    EXPECT_THROW(u.make("field { type cohesionField; count 0; }"), InputError);
+}
+
+TEST(StudyFactor, AnEntryFactorsKeyMustBeInTheBaseCase)
+{
+    Base b;
+    try {
+        b.make("PGA { type entry; file \"system/prepareGroundMotionDict\"; entry processing/targetPG; values (0.2); }");
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("studyDict:4"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("targetPGA"), std::string::npos) << "a did-you-mean: " << e.what();
+    }
+}
+
+TEST(StudyFactor, ChooseTakesTheRealisationsWhoseRunoutLiesNearestTheMeanOfAnEarlierStudy)
+{
+    // An earlier study whose five members' run-outs are 2, 3, 4.5, 5, 6 (realisations 0-4): mean
+    // 4.1, so the nearest are realisation 2 (4.5, 0.4 away), then 3 (5, 0.9), then 1 (3, 1.1).
+    Base b;
+    const StudyManifest earlier = b.make("field { type cohesionField; first 0; count 5; }");
+    const double runouts[] = {2, 3, 4.5, 5, 6};
+    for (std::size_t i = 0; i < 5; ++i) {
+        const fs::path dir = memberPath(b.study, earlier.members[i].name);
+        Dictionary s;
+        s.setValue("finalRunout", runouts[i]);
+        writeDictionaryFile(dir / "postProcessing/runout/runoutSummary", s);
+        writeDictionaryFile(dir / "postProcessing/study/memberSummary", s);
+    }
+    b.dir.write("base2/system/setCohesionFieldDict", "mode random;\nseed 7;\nrealization 0;\n");
+    b.dir.write("base2/Allrun", "#!/bin/sh\n");
+    b.dir.write("coupled/system/studyDict",
+                "baseCase \"../base2\";\nfactors { field { type cohesionField; choose { study \"../study\"; count 3; } } }\n");
+    std::ostringstream log;
+    const Study coupled = Study::read(b.dir.path() / "coupled", {}, log);
+    EXPECT_EQ(names(coupled.manifest()), (std::vector<std::string>{"field002", "field003", "field001"}));
+    b.dir.write("coupled/system/studyDict",
+                "baseCase \"../base2\";\nfactors { field { type cohesionField; choose { study \"../study\"; count 6; } } }\n");
+    EXPECT_THROW(Study::read(b.dir.path() / "coupled", {}, log), InputError) << "only 5 realisations there";
+}
+
+TEST(StudyFactor, ASyntheticSuiteMembersCaseGivesBackTheMotionTheStudyClassified)
+{
+    Base b;
+    const StudyManifest m =
+        b.make("motion { type groundMotion; groupBy group; suite { nonPulse { model stochastic; count 2; firstSeed 5; "
+               "dominantFrequency (1.5 4); duration 10; } } }",
+               "groupBy motion;\n");
+    ASSERT_EQ(names(m), (std::vector<std::string>{"nonPulse-seed5", "nonPulse-seed6"}));
+    EXPECT_EQ(m.members[1].group, "nonPulse");
+    // The suite's own member, made as prepareGroundMotion's suite mode makes it ...
+    const Dictionary suiteGroup = Dictionary::parse("model stochastic; dominantFrequency (1.5 4); duration 10;");
+    const LoadedMotion expected = loadSyntheticMotion(suiteGroup, 6);
+    // ... and the motion the member case's dictionary describes: the same values, bit for bit.
+    const Dictionary memberDict = Dictionary::readFile(memberPath(b.study, "nonPulse-seed6") / "system/prepareGroundMotionDict");
+    EXPECT_EQ(memberDict.get<std::string>("motion"), "synthetic");
+    const LoadedMotion got = loadSyntheticMotion(memberDict.subDict("synthetic"));
+    EXPECT_EQ(got.acceleration.values, expected.acceleration.values);
+    EXPECT_EQ(got.acceleration.dt, expected.acceleration.dt);
+    const Dictionary manifest = readDictionaryFile(StudyManifest::path(b.study));
+    EXPECT_EQ(manifest.subDict("members").subDict("nonPulse-seed6").subDict("inputs").subDict("motion").get<int>("seed"), 6);
+}
+
+TEST(StudyFactor, ARecordMembersCaseNamesTheFileAndTheManifestItsChecksum)
+{
+    Base b;
+    // 4 s of a 2 Hz sine of 0.05 g: PGV 4 cm/s, below Baker's 30 cm/s for a pulse.
+    std::string record = "PEER NGA STRONG MOTION DATABASE RECORD\nEvent-01, 1/2/2000, Some Station, 90\n"
+                         "ACCELERATION TIME SERIES IN UNITS OF G\nNPTS=    400, DT=   .0100 SEC\n";
+    for (int i = 0; i < 400; ++i) {
+        char value[32];
+        std::snprintf(value, sizeof value, "%15.7E", 0.05 * std::sin(2 * M_PI * 2.0 * 0.01 * i));
+        record += value;
+        if (i % 5 == 4) record += "\n";
+    }
+    const fs::path file = b.dir.write("records/RSN1_TEST_90.AT2", record);
+    const StudyManifest m = b.make("motion { type groundMotion; suite { recordFolder \"../records\"; } }", "groupBy motion;\n");
+    ASSERT_EQ(names(m), std::vector<std::string>{"RSN1_TEST_90"});
+    const Dictionary memberDict = Dictionary::readFile(memberPath(b.study, "RSN1_TEST_90") / "system/prepareGroundMotionDict");
+    EXPECT_EQ(memberDict.get<std::string>("motion"), "record");
+    EXPECT_EQ(fs::path(memberDict.subDict("record").get<std::string>("file")), fs::absolute(file));
+    const Dictionary manifest = readDictionaryFile(StudyManifest::path(b.study));
+    const Dictionary& inputs = manifest.subDict("members").subDict("RSN1_TEST_90").subDict("inputs").subDict("motion");
+    EXPECT_EQ(inputs.get<std::string>("crc32"), recordChecksum(file));
+    EXPECT_EQ(inputs.get<std::string>("pulseClass"), "non-pulse");
+    EXPECT_EQ(m.members[0].group, "non-pulse");
+}
+
+TEST(StudyFactor, ASampleDesignMakesItsMembersOnly)
+{
+    Base b;
+    const StudyManifest m = b.make("field { type cohesionField; first 0; count 6; }\n"
+                                   "PGA { type entry; file \"system/prepareGroundMotionDict\"; entry processing/targetPGA; values (0.2 0.3 0.4); }",
+                                   "design sample;\nsampleCoeffs { count 4; seed 11; }\n");
+    const auto combos = StudyDesign::read(Dictionary::parse("design sample; sampleCoeffs { count 4; seed 11; }")).combinations({6, 3});
+    ASSERT_EQ(m.members.size(), 4u);
+    for (std::size_t i = 0; i < 4; ++i) {
+        std::ostringstream name;
+        name << "field00" << combos[i][0] << "_PGA" << std::vector<std::string>{"0.2", "0.3", "0.4"}[combos[i][1]];
+        EXPECT_EQ(m.members[i].name, name.str());
+    }
+    std::size_t cases = 0;
+    for (const auto& e : fs::directory_iterator(b.study / "cases")) cases += e.path().filename().string().front() != '.';
+    EXPECT_EQ(cases, 4u);
+}
+
+TEST(StudyFactor, AMemberAnotherProcessIsRunningIsWaitedForAndNotRunAgain)
+{
+    Base b;
+    b.make("field { type cohesionField; first 0; count 1; }");
+    const fs::path dir = memberPath(b.study, "field000");
+    int ready[2];
+    ASSERT_EQ(::pipe(ready), 0);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        // Another runner: holds the member's lock, finishes it, then lets go.
+        const int fd = ::open((dir / ".pdStudy.lock").c_str(), O_RDWR | O_CREAT, 0644);
+        if (fd < 0 || ::flock(fd, LOCK_EX) != 0) ::_exit(1);
+        if (::write(ready[1], "x", 1) != 1) ::_exit(1);
+        ::usleep(1500000);
+        fs::create_directories(dir / "postProcessing/study");
+        const int s = ::open((dir / "postProcessing/study/memberSummary").c_str(), O_WRONLY | O_CREAT, 0644);
+        if (s < 0 || ::write(s, "finalRunout 1;\n", 15) != 15) ::_exit(1);
+        ::close(s);
+        ::_exit(0);
+    }
+    char c;
+    ASSERT_EQ(::read(ready[0], &c, 1), 1);
+    EXPECT_EQ(memberState(dir), MemberState::running);
+    LocalRunOptions o;
+    std::ostringstream log;
+    EXPECT_EQ(runStudyLocally(b.study, StudyManifest::read(b.study), {}, o, log), 0) << log.str();
+    EXPECT_NE(log.str().find("running in another process: waiting for it"), std::string::npos) << log.str();
+    EXPECT_NE(log.str().find("1 of 1 done"), std::string::npos) << log.str();
+    EXPECT_FALSE(fs::exists(dir / "log.Allrun")) << "the member ran a second time";
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+}
