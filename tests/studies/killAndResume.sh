@@ -9,13 +9,8 @@ testName=killAndResume
 . "$(dirname "$0")/studySupport.sh"
 studySetUp "$1" "$2"
 work=$3/killAndResume
-rm -rf "$work"
-mkdir -p "$work"
-for name in whole killed; do
-    writeSmallStudy "$work/$name" 'restarts { file "system/controlDict"; entry purgeRestart; value 0; }'
-    (cd "$work/$name" && pdStudy create -endTime 3 > log.create) || fail "pdStudy create failed"
-done
-(cd "$work/whole" && pdStudy run -workers 1 -threads 1 > log.run && pdStudy collect > log.collect) || fail "the whole run failed"
+makeSmallStudies "$work" 3 'restarts { file "system/controlDict"; entry purgeRestart; value 0; }' whole killed
+runAndCollect "$work/whole"
 
 cd "$work/killed"
 setsid pdStudy run -workers 1 -threads 1 > log.run 2>&1 &

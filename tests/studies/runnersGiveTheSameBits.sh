@@ -9,15 +9,12 @@ testName=runnersGiveTheSameBits
 . "$(dirname "$0")/studySupport.sh"
 studySetUp "$1" "$2"
 work=$3/sameBits
-rm -rf "$work"
-mkdir -p "$work"
+makeSmallStudies "$work" 1.2 "" oneWorker twoWorkers mpi
 
 runStudyAs()  # NAME RUN-COMMAND...
 {
     _dir=$work/$1; shift
-    writeSmallStudy "$_dir" ""
-    (cd "$_dir" && pdStudy create -endTime 1.2 > log.create && "$@" > log.run 2>&1 && pdStudy collect > log.collect) ||
-        { tail -n 30 "$_dir"/log.* >&2; fail "$_dir failed"; }
+    (cd "$_dir" && "$@" > log.run 2>&1 && pdStudy collect > log.collect) || { tail -n 30 "$_dir"/log.* >&2; fail "$_dir failed"; }
 }
 runStudyAs oneWorker pdStudy run -workers 1 -threads 2
 runStudyAs twoWorkers pdStudy run -workers 2 -threads 1

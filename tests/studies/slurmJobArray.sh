@@ -11,13 +11,8 @@ export SLURM_CONF
 . "$(dirname "$0")/studySupport.sh"
 studySetUp "$1" "$2"
 work=$3/slurmJobArray
-rm -rf "$work"
-mkdir -p "$work"
-for name in local slurm; do
-    writeSmallStudy "$work/$name" ""
-    (cd "$work/$name" && pdStudy create -endTime 1.2 > log.create) || fail "pdStudy create failed"
-done
-(cd "$work/local" && pdStudy run -workers 1 -threads 1 > log.run && pdStudy collect > log.collect) || fail "the local run failed"
+makeSmallStudies "$work" 1.2 "" local slurm
+runAndCollect "$work/local"
 
 cd "$work/slurm"
 # --export=NONE: the script must set up its own environment (as on clusters that start jobs clean).

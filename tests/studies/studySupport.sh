@@ -3,6 +3,9 @@
 #   studySetUp SOURCE BUILD            PeriSlide of this build on PATH; MPI allowed as root
 #   writeSmallStudy DIR SETTINGS       DIR/system/studyDict: PGA (0.3 0.5) x 2 cohesion fields, with
 #                                      SETTINGS added to its settings
+#   makeSmallStudies WORK END SETTINGS NAME...   a small study WORK/NAME for each NAME, made with
+#                                      every member's run cut at END s
+#   runAndCollect DIR                  run the study DIR here (1 member at a time, 1 thread) and collect it
 #   sameResults A B                    every finished member's final fields, run-out history and
 #                                      summary, and the study's statistics, identical byte for byte
 
@@ -31,6 +34,23 @@ EOF
 }
 
 fail() { echo "$testName: $*" >&2; exit 1; }
+
+makeSmallStudies()
+{
+    _work=$1 _end=$2 _settings=$3
+    shift 3
+    rm -rf "$_work"
+    for _name in "$@"; do
+        writeSmallStudy "$_work/$_name" "$_settings"
+        (cd "$_work/$_name" && pdStudy create -endTime "$_end" > log.create) || fail "pdStudy create of $_name failed"
+    done
+}
+
+runAndCollect()
+{
+    (cd "$1" && pdStudy run -workers 1 -threads 1 > log.run 2>&1 && pdStudy collect > log.collect) ||
+        { tail -n 30 "$1"/log.* >&2; fail "the run of $1 failed"; }
+}
 
 sameResults()
 {

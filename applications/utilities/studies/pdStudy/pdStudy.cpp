@@ -81,11 +81,11 @@ int main(int argc, char** argv)
                             "COMMAND is create | run | runMember | status | collect (the study is -case DIR; see system/studyDict)");
         args.addArgument("COMMAND", "create | run | runMember | status | collect");
         args.addOption("endTime", "T", "create: every member's run ends at T s of simulated time (PERISLIDE_END_TIME)");
-        args.addOption("workers", "N", "run: members at once on this machine (default: from the cores, see -help's note)");
+        args.addOption("workers", "N", "run: members at once on this machine (default: the cores / the threads per member)");
         args.addOption("threads", "T", "run, runMember: OpenMP threads per member (default: 2 where there are 2 cores)");
         args.addBoolOption("retryFailed", "run: run the members that failed before too");
         args.addOption("member", "NAMES", "run: only these members (comma-separated); runMember: the member");
-        args.addOption("index", "I", "runMember: the member of that index (a Slurm array task's)");
+        args.addOption("index", "I", "runMember: the member of that index in studyManifest");
         args.addBoolOption("slurm", "run: write a Slurm job-array script (slurm/pdStudy.sbatch), one member per task");
         args.addBoolOption("submit", "run -slurm: submit it with sbatch");
         args.addBoolOption("wait", "run -slurm -submit: wait until the array has ended (sbatch --wait)");
