@@ -518,7 +518,7 @@ template <int Dim> void ExplicitSolver<Dim>::readRestart(const std::filesystem::
     if (!info.found("referenceFingerprint"))
         throw IOError((dir / "restartProperties").string(),
                       "no referenceFingerprint: written by an earlier PeriSlide, for particles perhaps in another order "
-                      "(blockParticles writes them column by column since 2026-12-14); start again from t = 0 (Allclean)");
+                      "(blockParticles now writes them column by column); start again from t = 0 (Allclean)");
     if (info.get<std::string>("referenceFingerprint") != referenceFingerprint_)
         throw InputError(info.entry("referenceFingerprint").where,
                          "restart state was written for other reference particles (other positions, volumes or order: "
