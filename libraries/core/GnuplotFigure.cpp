@@ -1,24 +1,13 @@
 #include "core/GnuplotFigure.hpp"
 
 #include "core/AtomicFile.hpp"
+#include "core/ShellQuoting.hpp"
 
 #include <cstdlib>
 #include <sstream>
 #include <unistd.h>
 
 namespace periSlide {
-
-namespace {
-std::string shellQuoted(const std::filesystem::path& p)
-{
-    std::string s = "'";
-    for (char c : p.string()) {
-        if (c == '\'') s += "'\\''";
-        else s += c;
-    }
-    return s + "'";
-}
-} // namespace
 
 std::string gnuplotQuoted(const std::filesystem::path& p)
 {
@@ -52,7 +41,7 @@ bool renderGnuplotPng(const std::filesystem::path& png, const std::string& comma
         why = "gnuplot is not installed (apt-get install gnuplot-nox); the data and " + script.string() + " are written";
         return false;
     }
-    const std::string command = "gnuplot " + shellQuoted(script) + " 2>" + shellQuoted(fs::path(script).replace_extension(".log"));
+    const std::string command = "gnuplot " + shellQuoted(script.string()) + " 2>" + shellQuoted(fs::path(script).replace_extension(".log").string());
     if (std::system(command.c_str()) != 0 || !fs::exists(tmp)) {
         std::error_code ec;
         fs::remove(tmp, ec);

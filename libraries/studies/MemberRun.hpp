@@ -52,7 +52,6 @@ public:
     ~MemberProcess();
 
     pid_t pid() const { return pid_; }
-    const std::filesystem::path& memberDir() const { return dir_; }
     double startedAt() const { return started_; }
 
     /// After the child exited with `waitStatus` (from waitpid): mark the member finished (and

@@ -1,4 +1,5 @@
 #include "core/AtomicFile.hpp"
+#include "core/ShellQuoting.hpp"
 #include "studies/Study.hpp"
 #include "studies/StudyRunner.hpp"
 
@@ -14,13 +15,6 @@ namespace periSlide {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string shellQuoted(const std::string& s)
-{
-    std::string out = "'";
-    for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
 
 std::string environmentOrError(const char* name)
 {
