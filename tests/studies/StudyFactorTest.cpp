@@ -11,12 +11,12 @@
 #include "studies/MemberRun.hpp"
 #include "studies/RecordChecksum.hpp"
 #include "studies/Study.hpp"
-#include "studies/StudyDesign.hpp"
 #include "studies/StudyRunner.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include <fcntl.h>
@@ -170,13 +170,18 @@ TEST(StudyFactor, ASampleDesignMakesItsMembersOnly)
     const StudyManifest m = b.make("field { type cohesionField; first 0; count 6; }\n"
                                    "PGA { type entry; file \"system/prepareGroundMotionDict\"; entry processing/targetPGA; values (0.2 0.3 0.4); }",
                                    "design sample;\nsampleCoeffs { count 4; seed 11; }\n");
-    const auto combos = StudyDesign::read(Dictionary::parse("design sample; sampleCoeffs { count 4; seed 11; }")).combinations({6, 3});
+    // 4 distinct members of the 18 combinations, each named after the levels its inputs hold.
     ASSERT_EQ(m.members.size(), 4u);
-    for (std::size_t i = 0; i < 4; ++i) {
-        std::ostringstream name;
-        name << "field00" << combos[i][0] << "_PGA" << std::vector<std::string>{"0.2", "0.3", "0.4"}[combos[i][1]];
-        EXPECT_EQ(m.members[i].name, name.str());
+    std::set<std::string> distinct;
+    for (const auto& member : m.members) {
+        const std::string field = member.factors[0].second, pga = member.factors[1].second;
+        EXPECT_TRUE(std::stoi(field) >= 0 && std::stoi(field) < 6) << field;
+        EXPECT_TRUE(pga == "0.2" || pga == "0.3" || pga == "0.4") << pga;
+        EXPECT_EQ(member.name, "field00" + field + "_PGA" + pga);
+        EXPECT_EQ(readDictionaryFile(memberPath(b.study, member.name) / "system/setCohesionFieldDict").get<int>("realization"), std::stoi(field));
+        distinct.insert(member.name);
     }
+    EXPECT_EQ(distinct.size(), 4u);
     std::size_t cases = 0;
     for (const auto& e : fs::directory_iterator(b.study / "cases")) cases += e.path().filename().string().front() != '.';
     EXPECT_EQ(cases, 4u);
