@@ -42,10 +42,9 @@ std::vector<std::size_t> membersToRun(const fs::path& root, const StudyManifest&
 
 LocalRunOptions defaultLocalRunOptions(int cores)
 {
-    // Measured on a 2-core VM with the seismic-slope member (2040 particles, 31,667 steps): one
-    // member on two threads took 27-32 s, two members side by side on one thread each 73 s (36.5 s
-    // a member): the per-bond state fits two cores' caches better than one's, so two threads per
-    // member beat one member per core. On more cores, members of two threads each.
+    // Members of two threads: on two cores one member on two threads and two on one thread each
+    // were measured alike (doc/studies.md), and one member at a time finishes sooner, so a kill
+    // loses less; on more cores, as many such members as fit.
     LocalRunOptions o;
     o.threads = cores >= 2 ? 2 : 1;
     o.workers = std::max(1, cores / o.threads);

@@ -80,8 +80,8 @@ void trimFinishedMember(const fs::path& dir)
         if (times[i].value != 0) fs::remove_all(dir / times[i].name);
     if (!times.empty()) fs::remove_all(dir / times.back().name / "restart");
     fs::remove(dir / "constant" / "groundMotion");
-    // The motion's processed histories and spectra (2.5 MB for the seismic slope's, the same in
-    // every member that has the motion); its summary (intensity measures, pulse class) and figure stay.
+    // The motion's processed histories and spectra: the largest files of a member, the same in
+    // every member that has the motion; its summary (intensity measures, pulse class) and figure stay.
     for (const char* f : {"timeHistory", "fourierSpectrum", "pulseDecomposition"})
         fs::remove(dir / "postProcessing" / "groundMotion" / f);
 }

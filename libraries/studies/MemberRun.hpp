@@ -12,7 +12,7 @@
 //     pending      none of these
 // A finished member of a study with `keep summary` then keeps only 0/ and the latest time directory
 // (without its restart/), constant/ without the ground-motion table, postProcessing/ (without the
-// motion's processed histories and spectra) and its logs: about 0.6 MB for the seismic slope.
+// motion's processed histories and spectra) and its logs.
 
 #include "studies/StudyManifest.hpp"
 
