@@ -2,6 +2,7 @@
 // against the text written out here, and read back (as written and with includes and $variables
 // resolved); bad edits are InputErrors naming file:line and leave the file as it was.
 
+#include "ErrorOf.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/DictionaryEditor.hpp"
 
@@ -51,18 +52,7 @@ solver
 // ************************************************************************* //
 )";
 
-template <class F> std::string errorOf(F&& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    } catch (const Error& e) {
-        return std::string("(Error, not InputError) ") + e.what();
-    }
-    ADD_FAILURE() << "no error was thrown";
-    return {};
-}
+using test::errorOf;
 
 struct Case {
     test::TemporaryDirectory dir;

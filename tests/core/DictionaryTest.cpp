@@ -1,6 +1,7 @@
 // Dictionaries: every syntax element parses to the values written in the text, and each kind of
 // malformed input fails with an error that names file:line.
 
+#include "ErrorOf.hpp"
 #include "core/Dictionary.hpp"
 #include "core/FoamFile.hpp"
 
@@ -14,19 +15,7 @@ using namespace periSlide;
 
 namespace {
 
-/// The message of the InputError that `f` throws (fails the test if it throws none).
-template <class F> std::string errorOf(F&& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    } catch (const Error& e) {
-        return std::string("(Error, not InputError) ") + e.what();
-    }
-    ADD_FAILURE() << "no error was thrown";
-    return {};
-}
+using test::errorOf;
 
 } // namespace
 
