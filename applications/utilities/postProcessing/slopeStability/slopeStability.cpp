@@ -2,7 +2,8 @@
 // slip circles) -> factor of safety and critical circle in postProcessing/slopeStability/; the
 // yield acceleration of the critical circle (pseudo-static Bishop), the critical seismic circle,
 // Newmark's sliding-block displacement under constant/groundMotion, and (-particles, after pdFoam)
-// the displacement of the particles inside the circle beside it.
+// the displacement of the particles inside the circle beside it; (-slipBand, after pdFoam) how far
+// the particle model's band of plastic strain lies from the critical circle.
 
 #include "core/Application.hpp"
 #include "core/ArgumentParser.hpp"
@@ -16,6 +17,7 @@
 #include "particles/ParticleCloud.hpp"
 #include "postProcessing/DisplacementField.hpp"
 #include "postProcessing/SlidingMassDisplacement.hpp"
+#include "postProcessing/SlipBand.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -78,6 +80,45 @@ void writeArc(const std::filesystem::path& file, const SlipCircle& c, const Bish
     });
 }
 
+// The band of plastic strain of the latest time that has it, sector by sector along the critical
+// circle, into slipBand.dat and the summary.
+void writeSlipBand(const Case& c, const CriticalCircle& critical, const std::filesystem::path& dir, Dictionary& summary)
+{
+    const ParticleCloud cloud = readParticleCloud(c);
+    const auto times = c.times();
+    auto t = times.rbegin();
+    while (t != times.rend() && !std::filesystem::exists(c.timePath(t->name) / "equivalentPlasticStrain")) ++t;
+    if (t == times.rend()) throw Error("-slipBand: no time directory holds equivalentPlasticStrain (run pdFoam with DruckerPrager first)");
+    const auto file = c.timePath(t->name) / "equivalentPlasticStrain";
+    const auto strain = readField<double>(file);
+    if (strain.size() != cloud.size())
+        throw IOError(file.string(), "holds " + std::to_string(strain.size()) + " values for " + std::to_string(cloud.size()) + " particles");
+    const int nSectors = 20;
+    const auto band = locateSlipBand(cloud.positions, strain, critical.circle.centre, critical.circle.radius, critical.result.entryX,
+                                     critical.result.exitX, nSectors);
+    writeFileAtomically(dir / "slipBand.dat", [&](std::ostream& os) {
+        os << "# the band of equivalentPlasticStrain at t = " << t->name << " along the critical circle, " << nSectors
+           << " sectors about its centre: angle [deg], band point x y [m] (where a band was found), deviation from the circle [m], "
+              "largest strain in the sector [-]\n"
+           << std::setprecision(8);
+        for (const auto& s : band.sectors) {
+            os << s.angle * 180 / std::acos(-1.0) << ' ';
+            if (s.located)
+                os << critical.circle.centre.x() + s.bandRadius * std::cos(s.angle) << ' '
+                   << critical.circle.centre.y() + s.bandRadius * std::sin(s.angle) << ' ' << s.deviation;
+            else os << "nan nan nan";
+            os << ' ' << s.peakStrain << '\n';
+        }
+    });
+    std::cout << "\nSlip band (equivalentPlasticStrain at t = " << t->name << ") against the critical circle: found in " << band.located
+              << " of " << nSectors << " sectors, mean distance " << band.meanAbsoluteDeviation << " m, largest "
+              << band.maximumAbsoluteDeviation << " m\n";
+    summary.setValue("slipBandTime", t->value);
+    summary.setValue("slipBandSectors", static_cast<label>(band.located));
+    summary.setValue("slipBandMeanDeviation", band.meanAbsoluteDeviation);
+    summary.setValue("slipBandMaximumDeviation", band.maximumAbsoluteDeviation);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -89,6 +130,7 @@ int main(int argc, char** argv)
                             "pictures of the gravity-slope validation).");
         args.addDictOption("slopeStabilityDict");
         args.addBoolOption("particles", "after pdFoam: the displacement of the particles inside the Newmark circle at every time with D");
+        args.addBoolOption("slipBand", "after pdFoam: the band of equivalentPlasticStrain of the latest time against the critical circle");
         args.parse(argc, argv);
         args.printBanner(std::cout);
 
@@ -250,6 +292,7 @@ int main(int argc, char** argv)
             summary.setValue("particleTime", lastTime);
             summary.setValue("slidingMassParticles", static_cast<label>(mass.size()));
         }
+        if (args.found("slipBand")) writeSlipBand(c, *critical, dir, summary);
         writeDictionaryFile(dir / "slopeStabilitySummary", summary, h);
 
         const auto arcFile = dir / "criticalCircle.dat";
