@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace periSlide {
@@ -44,16 +45,20 @@ SlipBand locateSlipBand(const std::vector<Vector3>& reference, const std::vector
     if (!(arcPeak > 0)) throw Error("slip band: no plastic strain along the circle's arc (the slope has not yielded there)");
 
     std::vector<double> weight(nSectors, 0.0), weightedRadius(nSectors, 0.0);
+    std::vector<double> inner(nSectors, std::numeric_limits<double>::infinity()), outer(nSectors, 0.0);
     std::vector<std::size_t> count(nSectors, 0);
     for (std::size_t i = 0; i < reference.size(); ++i) {
         const int k = sectorOf[i];
         if (k < 0 || strain[i] < 0.5 * peak[k]) continue;
+        const double r = (reference[i].head<2>() - centre).norm();
         weight[k] += strain[i];
-        weightedRadius[k] += strain[i] * (reference[i].head<2>() - centre).norm();
+        weightedRadius[k] += strain[i] * r;
+        inner[k] = std::min(inner[k], r);
+        outer[k] = std::max(outer[k], r);
         ++count[k];
     }
     SlipBand band;
-    double sum = 0;
+    double sum = 0, widths = 0;
     for (int k = 0; k < nSectors; ++k) {
         SlipBandSector s;
         s.angle = from + (k + 0.5) * width;
@@ -62,7 +67,9 @@ SlipBand locateSlipBand(const std::vector<Vector3>& reference, const std::vector
         if (s.located) {
             s.bandRadius = weightedRadius[k] / weight[k];
             s.deviation = s.bandRadius - radius;
+            s.width = outer[k] - inner[k];
             s.particles = count[k];
+            widths += s.width;
             ++band.located;
             sum += std::abs(s.deviation);
             band.maximumAbsoluteDeviation = std::max(band.maximumAbsoluteDeviation, std::abs(s.deviation));
@@ -70,6 +77,7 @@ SlipBand locateSlipBand(const std::vector<Vector3>& reference, const std::vector
         band.sectors.push_back(s);
     }
     band.meanAbsoluteDeviation = sum / static_cast<double>(band.located);
+    band.meanWidth = widths / static_cast<double>(band.located);
     return band;
 }
 

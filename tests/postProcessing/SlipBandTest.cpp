@@ -1,5 +1,5 @@
-// The slip band located against bands of plastic strain whose place is known: a band along the
-// circle itself, one along a concentric circle 0.6 m outside it, and one along a circle of another
+// The slip band located against bands of plastic strain whose place and width are known: a band
+// along the circle itself, one along a concentric circle 0.6 m outside it, and one along a circle of another
 // centre, whose distance from the first centre along each ray is the ray-circle intersection.
 
 #include "postProcessing/SlipBand.hpp"
@@ -55,6 +55,9 @@ TEST(SlipBand, BandOnTheCircleDeviatesByLessThanTheLattice)
     EXPECT_EQ(band.located, 20u);
     EXPECT_LT(band.maximumAbsoluteDeviation, 0.03); // a quarter of the spacing
     for (const auto& s : band.sectors) EXPECT_GT(s.particles, 20u);
+    // A Gaussian exp(-d^2/w^2) is at half its peak at |d| = w sqrt(ln 2): width 2 w sqrt(ln 2),
+    // within a lattice spacing and the sector's obliquity.
+    EXPECT_NEAR(band.meanWidth, 2 * 0.75 * std::sqrt(std::log(2.0)), 0.15);
 }
 
 TEST(SlipBand, ConcentricBandOutsideTheCircleIsFoundAtItsRadius)
@@ -65,7 +68,9 @@ TEST(SlipBand, ConcentricBandOutsideTheCircleIsFoundAtItsRadius)
     // The sectors that still hold the band inside the box (the outer circle meets y = 15 later).
     ASSERT_GE(band.located, 14u);
     for (const auto& s : band.sectors) {
-        if (s.located) EXPECT_NEAR(s.deviation, 0.6, 0.03);
+        if (s.located) {
+            EXPECT_NEAR(s.deviation, 0.6, 0.03);
+        }
     }
 }
 
@@ -102,7 +107,9 @@ TEST(SlipBand, SectorsWithoutStrainAreNotLocatedAndNoStrainIsAnError)
     EXPECT_GT(band.located, 0u);
     EXPECT_LT(band.located, 10u);
     for (const auto& s : band.sectors) {
-        if (centre.x() + radius * std::cos(s.angle) > centre.x() - 4) EXPECT_FALSE(s.located);
+        if (centre.x() + radius * std::cos(s.angle) > centre.x() - 4) {
+            EXPECT_FALSE(s.located);
+        }
     }
     EXPECT_THROW(locateSlipBand(X, std::vector<double>(X.size(), 0.0), centre, radius, entry, exit, 10), Error);
     EXPECT_THROW(locateSlipBand(X, std::vector<double>(3, 0.0), centre, radius, entry, exit, 10), Error);

@@ -99,24 +99,25 @@ void writeSlipBand(const Case& c, const CriticalCircle& critical, const std::fil
     writeFileAtomically(dir / "slipBand.dat", [&](std::ostream& os) {
         os << "# the band of equivalentPlasticStrain at t = " << t->name << " along the critical circle, " << nSectors
            << " sectors about its centre: angle [deg], band point x y [m] (where a band was found), deviation from the circle [m], "
-              "largest strain in the sector [-]\n"
+              "width at half the sector's peak [m], largest strain in the sector [-]\n"
            << std::setprecision(8);
         for (const auto& s : band.sectors) {
             os << s.angle * 180 / std::acos(-1.0) << ' ';
             if (s.located)
                 os << critical.circle.centre.x() + s.bandRadius * std::cos(s.angle) << ' '
-                   << critical.circle.centre.y() + s.bandRadius * std::sin(s.angle) << ' ' << s.deviation;
-            else os << "nan nan nan";
+                   << critical.circle.centre.y() + s.bandRadius * std::sin(s.angle) << ' ' << s.deviation << ' ' << s.width;
+            else os << "nan nan nan nan";
             os << ' ' << s.peakStrain << '\n';
         }
     });
     std::cout << "\nSlip band (equivalentPlasticStrain at t = " << t->name << ") against the critical circle: found in " << band.located
               << " of " << nSectors << " sectors, mean distance " << band.meanAbsoluteDeviation << " m, largest "
-              << band.maximumAbsoluteDeviation << " m\n";
+              << band.maximumAbsoluteDeviation << " m; band width at half its peak " << band.meanWidth << " m\n";
     summary.setValue("slipBandTime", t->value);
     summary.setValue("slipBandSectors", static_cast<label>(band.located));
     summary.setValue("slipBandMeanDeviation", band.meanAbsoluteDeviation);
     summary.setValue("slipBandMaximumDeviation", band.maximumAbsoluteDeviation);
+    summary.setValue("slipBandWidth", band.meanWidth);
 }
 
 } // namespace
