@@ -4,7 +4,8 @@
 //     {
 //         type    entry;
 //         file    "system/prepareGroundMotionDict";   // relative to the case
-//         entry   processing/targetPGA;               // a key path through sub-dictionaries (it must be there)
+//         entry   processing/targetPGA;               // a key path through sub-dictionaries (it must be there,
+//                                                     // or its sub-dictionary made by a setting of the study)
 //         values  (0.2 0.3 0.4 0.5);
 //         // inMemberName false;    // leave it out of the member names (e.g. zipped with another)
 //     }
@@ -16,6 +17,18 @@ namespace periSlide {
 
 namespace {
 
+/// Whether a setting of `file` creates the sub-dictionary that holds `entry` (for a/b/c: a setting
+/// a/b/x).
+bool createdBySettings(const std::vector<EntryEdit>& settings, const std::string& file, const std::string& entry)
+{
+    const auto slash = entry.rfind('/');
+    if (slash == std::string::npos) return false;
+    const std::string parent = entry.substr(0, slash + 1);
+    for (const EntryEdit& e : settings)
+        if (e.file == file && e.entry.compare(0, parent.size(), parent) == 0) return true;
+    return false;
+}
+
 class EntryFactor : public StudyFactor {
 public:
     EntryFactor(const std::string& name, const Dictionary& d, const StudyContext& context) : StudyFactor(name, d)
@@ -25,12 +38,16 @@ public:
         if (!std::filesystem::is_regular_file(context.baseCase / file))
             throw InputError(d.valueLocation("file"), "factor " + name + ": the base case " + context.baseCase.string() +
                                                           " has no file " + file);
-        // The entry must be there: a factor that created a mistyped key in every member would
-        // change nothing and say nothing (settings may create entries, e.g. writeFields).
-        try {
-            entryAtPath(Dictionary::readFile(context.baseCase / file), entry);
-        } catch (const Error& e) {
-            throw InputError(d.valueLocation("entry"), "factor " + name + ": " + e.what());
+        // The entry must be there, or lie in a sub-dictionary that the study's settings create
+        // (bondFailure/energyReleaseRate beside a setting bondFailure/type): a factor that
+        // created a mistyped key in every member would change nothing and say nothing.
+        if (!createdBySettings(context.settings, file, entry)) {
+            try {
+                entryAtPath(Dictionary::readFile(context.baseCase / file), entry);
+            } catch (const Error& e) {
+                throw InputError(d.valueLocation("entry"), "factor " + name + ": " + e.what() +
+                                                               " (nor does a setting of the study create its sub-dictionary)");
+            }
         }
         const Entry& values = d.entry("values");
         if (values.values.size() != 1 || !values.values[0].isList() || values.values[0].items.empty())

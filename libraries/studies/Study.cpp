@@ -120,7 +120,7 @@ Study Study::read(const fs::path& root, const StudyCreateOptions& options, std::
     std::vector<EntryEdit> settings = readSettings(d, m.baseCase);
     if (options.endTime) settings.push_back({"system/controlDict", "endTime", formatNumber(*options.endTime)});
 
-    const StudyContext context{s.root_, m.baseCase};
+    const StudyContext context{s.root_, m.baseCase, settings};
     std::vector<std::unique_ptr<StudyFactor>> factors;
     const Dictionary& fd = d.subDict("factors");
     for (const std::string& name : fd.keys()) {

@@ -41,6 +41,7 @@ struct FactorLevel {
 struct StudyContext {
     std::filesystem::path studyRoot;  // the study folder
     std::filesystem::path baseCase;   // the base case folder
+    std::vector<EntryEdit> settings;  // the study's settings, set in every member before the factors
 };
 
 class StudyFactor {

@@ -91,6 +91,27 @@ TEST(StudyFactor, AnEntryFactorsKeyMustBeInTheBaseCase)
     }
 }
 
+TEST(StudyFactor, AnEntryFactorMaySetAKeyInASubDictionaryTheSettingsCreate)
+{
+    Base b;
+    const std::string settings = "settings { criterion { file \"system/controlDict\"; entry bondFailure/type; value criticalStretch; } }\n";
+    const StudyManifest m =
+        b.make("Gc { type entry; file \"system/controlDict\"; entry bondFailure/energyReleaseRate; values (10 1000); }", settings);
+    EXPECT_EQ(names(m), (std::vector<std::string>{"Gc10", "Gc1000"}));
+    const Dictionary control = readDictionaryFile(memberPath(b.study, "Gc1000") / "system/controlDict");
+    EXPECT_EQ(control.subDict("bondFailure").get<std::string>("type"), "criticalStretch");
+    EXPECT_EQ(control.subDict("bondFailure").get<double>("energyReleaseRate"), 1000.0);
+    EXPECT_EQ(control.get<double>("endTime"), 38.0);
+    // Without the setting the sub-dictionary is nowhere: refused as before.
+    Base c;
+    EXPECT_THROW(c.make("Gc { type entry; file \"system/controlDict\"; entry bondFailure/energyReleaseRate; values (10); }"), InputError);
+    // A setting of another file, or of another sub-dictionary, does not make it.
+    Base d;
+    EXPECT_THROW(d.make("Gc { type entry; file \"system/controlDict\"; entry bondFailure/energyReleaseRate; values (10); }",
+                        "settings { other { file \"system/controlDict\"; entry bondFailures/type; value x; } }\n"),
+                 InputError);
+}
+
 TEST(StudyFactor, ChooseTakesTheRealisationsWhoseRunoutLiesNearestTheMeanOfAnEarlierStudy)
 {
     // An earlier study whose five members' run-outs are 2, 3, 4.5, 5, 6 (realisations 0-4): mean
