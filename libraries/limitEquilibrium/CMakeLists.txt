@@ -1,1 +1,1 @@
-periSlide_add_library(limitEquilibrium DEPENDS core Eigen3::Eigen)
+periSlide_add_library(limitEquilibrium DEPENDS particles core Eigen3::Eigen)

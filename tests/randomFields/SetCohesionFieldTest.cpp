@@ -174,3 +174,54 @@ TEST(SetCohesionField, CrossCorrelatedSecondField)
     EXPECT_EQ(s.get<double>("crossCorrelation"), -0.5);
     EXPECT_TRUE(std::filesystem::exists(c.dir.path() / "postProcessing/setCohesionField/frictionAngle.dat"));
 }
+
+namespace {
+std::string withoutMean(std::string d)
+{
+    d.erase(d.find("mean 5000;\n"), 11);
+    return d;
+}
+const char* const materials = "FoamFile { class dictionary; object materialProperties; }\nmodel DruckerPrager; rho 2500; E 30e6; nu 0.25;\n"
+                              "cohesion 5e3;\nfrictionAngle 15;\n";
+} // namespace
+
+TEST(SetCohesionField, MeanFromMaterialProperties)
+{
+    // No mean in the dictionary: materialProperties' cohesion 5e3, the field of `mean 5000` bit for bit.
+    const SlopeCase c(withoutMean(dictText));
+    c.dir.write("constant/materialProperties", materials);
+    ASSERT_EQ(c.run("-realization 1"), 0) << readFileToString(c.dir.path() / "log");
+    std::ostringstream log;
+    const RandomField f(Dictionary::parse(dictText), c.points, log);
+    EXPECT_EQ(c.field(), f.realise(RandomStream(2024, 1)));
+    const std::string out = readFileToString(c.dir.path() / "log");
+    EXPECT_NE(out.find("Mean cohesion 5000 Pa from "), std::string::npos) << out;
+    EXPECT_NE(out.find("constant/materialProperties:3"), std::string::npos) << out;
+    EXPECT_EQ(out.find("WARNING"), std::string::npos) << out;
+    EXPECT_EQ(readDictionaryFile(c.dir.path() / "postProcessing/setCohesionField/cohesionSummary").get<double>("targetMean"), 5000.0);
+
+    // -uniform: 5000 everywhere, from materialProperties too.
+    ASSERT_EQ(c.run("-uniform"), 0) << readFileToString(c.dir.path() / "log");
+    for (double x : c.field()) ASSERT_EQ(x, 5000.0);
+
+    // Neither a mean nor materialProperties: an error that says what to give.
+    const SlopeCase none(withoutMean(dictText));
+    EXPECT_NE(none.run(), 0);
+    EXPECT_NE(readFileToString(none.dir.path() / "log").find("give mean in the dictionary, or cohesion in constant/materialProperties"),
+              std::string::npos)
+        << readFileToString(none.dir.path() / "log");
+}
+
+TEST(SetCohesionField, MeanThatDisagreesWithMaterialPropertiesWarnsAndWins)
+{
+    std::string d = dictText;
+    d.replace(d.find("mean 5000;"), 10, "mean 6000;");
+    const SlopeCase c(d);
+    c.dir.write("constant/materialProperties", materials);
+    ASSERT_EQ(c.run("-uniform"), 0) << readFileToString(c.dir.path() / "log");
+    for (double x : c.field()) ASSERT_EQ(x, 6000.0);
+    const std::string out = readFileToString(c.dir.path() / "log");
+    for (const char* s : {"WARNING", "system/setCohesionFieldDict:5", "mean 6000 Pa differs from", "constant/materialProperties:3",
+                          "cohesion 5000 Pa"})
+        EXPECT_NE(out.find(s), std::string::npos) << s << "\n" << out;
+}

@@ -1,5 +1,7 @@
 // slopeStability: limit-equilibrium check of a slope (Bishop's simplified method, grid search of
-// slip circles) -> factor of safety and critical circle in postProcessing/slopeStability/; the
+// slip circles) -> factor of safety and critical circle in postProcessing/slopeStability/, for the
+// ground of blockParticlesDict and the soil of materialProperties and g (SlopeStabilityInputs.hpp:
+// slopeStabilityDict overrides them only where it gives them); the
 // yield acceleration of the critical circle (pseudo-static Bishop), the critical seismic circle,
 // Newmark's sliding-block displacement under constant/groundMotion, and (-particles, after pdFoam)
 // the displacement of the particles inside the circle beside it.
@@ -13,6 +15,7 @@
 #include "core/TimeSeriesTable.hpp"
 #include "limitEquilibrium/BishopSimplified.hpp"
 #include "limitEquilibrium/NewmarkSlidingBlock.hpp"
+#include "limitEquilibrium/SlopeStabilityInputs.hpp"
 #include "particles/ParticleCloud.hpp"
 #include "postProcessing/DisplacementField.hpp"
 #include "postProcessing/SlidingMassDisplacement.hpp"
@@ -25,22 +28,6 @@
 using namespace periSlide;
 
 namespace {
-
-CircleSearch readSearch(const Dictionary& d)
-{
-    CircleSearch s;
-    s.centreMin = d.get<Eigen::Vector2d>("centreMin");
-    s.centreMax = d.get<Eigen::Vector2d>("centreMax");
-    const auto n = d.getOrDefault<Eigen::Vector2i>("nCentres", Eigen::Vector2i(20, 20));
-    s.nx = n.x();
-    s.ny = n.y();
-    s.nRadii = d.getOrDefault<int>("nRadii", 20);
-    s.nSlices = d.getOrDefault<int>("slices", 50);
-    s.minimumDepth = d.getOrDefault<double>("minimumDepth", 0.1);
-    if (s.nx < 1 || s.ny < 1 || s.nRadii < 1 || s.nSlices < 4)
-        throw InputError(d.where(), "search: nCentres and nRadii must be at least 1, slices at least 4");
-    return s;
-}
 
 struct SeismicSettings {
     bool searchSeismicCircle = true;
@@ -95,32 +82,21 @@ int main(int argc, char** argv)
         const Case c(args.casePath());
         std::cout << "Reading " << args.dictPath().string() << "\n";
         const Dictionary dict = readDictionaryFile(args.dictPath());
-        const auto surface = dict.get<std::vector<Eigen::Vector2d>>("surface");
-        const double base = dict.get<double>("baseLevel");
-        std::optional<GroundProfile> ground;
-        try {
-            ground.emplace(surface, base);
-        } catch (const InputError&) {
-            throw;
-        } catch (const Error& e) {
-            throw InputError(dict.valueLocation("surface"), e.what());
-        }
-        const Dictionary& soilDict = dict.subDict("soil");
-        SoilStrength soil;
-        soil.cohesion = soilDict.get<double>("cohesion");
-        soil.frictionAngle = soilDict.get<double>("frictionAngle") * std::acos(-1.0) / 180.0;
-        soil.unitWeight = soilDict.get<double>("density") * soilDict.getOrDefault<double>("g", 9.81);
-        const CircleSearch search = readSearch(dict.subDict("search"));
+        // Ground, soil and g from the case (blockParticlesDict, materialProperties, g) unless
+        // slopeStabilityDict overrides them; the log says which.
+        const SlopeStabilityInputs inputs = readSlopeStabilityInputs(dict, c.root(), std::cout);
+        const std::optional<GroundProfile> ground = inputs.ground;
+        const SoilStrength& soil = inputs.soil;
+        const CircleSearch& search = inputs.search;
         const SeismicSettings seismic = readSeismic(dict);
         dict.checkAllKeysUsed("slopeStability");
 
-        std::cout << "Soil: c' = " << soil.cohesion << " Pa, phi' = " << soilDict.get<double>("frictionAngle")
-                  << " deg, gamma = " << soil.unitWeight << " N/m^3\n"
-                  << "Searching " << search.nx << " x " << search.ny << " centres x " << search.nRadii << " radii, then refining\n";
+        std::cout << "Searching " << search.nx << " x " << search.ny << " centres x " << search.nRadii << " radii, then refining\n";
         const auto critical = findCriticalCircle(*ground, soil, search);
         if (!critical)
-            throw InputError(dict.subDict("search").where(),
-                             "no trial circle cuts a sliding mass out of the slope; move the centre box above the slope face");
+            throw InputError(dict.found("search") ? dict.subDict("search").where() : dict.where(),
+                             "no trial circle cuts a sliding mass out of the slope; move the centre box (search { centreMin; "
+                             "centreMax; }) above the slope face");
 
         const auto& r = critical->result;
         std::cout << std::setprecision(4) << "\nCritical circle: centre (" << critical->circle.centre.x() << ' '
@@ -190,7 +166,7 @@ int main(int argc, char** argv)
                 std::cout << "No Newmark displacement: k_y <= 0, the mass slides under gravity alone\n";
             } else {
                 const auto a = downhillDrivingAcceleration(motion, ground->downhillDirection());
-                const double g = soil.unitWeight / soilDict.get<double>("density");
+                const double g = soil.unitWeight / inputs.density;
                 newmark = newmarkSlidingBlock(motion.times(), a, *newmarkKy * g, seismic.sliding);
                 double peak = 0;
                 for (double v : a) peak = std::max(peak, std::abs(v));
@@ -265,12 +241,12 @@ int main(int argc, char** argv)
         const auto surfaceFile = dir / "surface.dat";
         writeFileAtomically(surfaceFile, [&](std::ostream& os) {
             os << "# ground surface (x y)\n";
-            for (const auto& p : surface) os << p.x() << ' ' << p.y() << '\n';
+            for (const auto& p : ground->surface()) os << p.x() << ' ' << p.y() << '\n';
         });
         std::ostringstream plot;
         plot << std::setprecision(4) << "set title 'Critical circle, Bishop simplified: F = " << r.factorOfSafety << "'\n"
              << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\nset grid\n"
-             << "set yrange [" << base << ":*]\n"
+             << "set yrange [" << ground->baseLevel() << ":*]\n"
              << "set object 1 circle at " << critical->circle.centre.x() << "," << critical->circle.centre.y()
              << " size 0.3 fc rgb 'red' fs solid\n"
              << "plot " << gnuplotQuoted(surfaceFile) << " with lines lw 2 lc rgb 'black' title 'ground surface', "

@@ -1,6 +1,7 @@
 // prepareGroundMotion: a PEER record or a synthetic motion -> constant/groundMotion (the base
 // acceleration the solver applies as a body force in the frame of the moving base), plus
 // postProcessing/groundMotion/ (processed histories, intensity measures, spectra, pulse class, figure).
+// Where the case has a system/controlDict, a warning when its run would cut the motion (ShakingWindow.hpp).
 //
 //   prepareGroundMotion [-case DIR] [-dict FILE]      one motion, or a suite (see the dictionary)
 //   prepareGroundMotion -info FILE...                  one line per record; touches no case
@@ -15,11 +16,13 @@
 #include "groundMotion/GroundMotionSuite.hpp"
 #include "groundMotion/Integration.hpp"
 #include "groundMotion/PulseClassifier.hpp"
+#include "groundMotion/ShakingWindow.hpp"
 
 #include <cmath>
 
 #include <algorithm>
 #include <iostream>
+#include <optional>
 
 using namespace periSlide;
 
@@ -66,11 +69,18 @@ Options readOptions(const Dictionary& dict, const Case& c)
 }
 
 void writeOutputs(const PreparedGroundMotion& p, const Options& o, const std::filesystem::path& tableFile,
-                  const std::filesystem::path& outFolder, std::vector<std::string>* infoLines)
+                  const std::filesystem::path& outFolder, std::vector<std::string>* infoLines, const std::optional<ShakingWindow>& window)
 {
     p.table.write(tableFile);
     std::cout << "    wrote " << tableFile.string() << " (" << p.table.times().size() << " rows, dt " << p.processed.dt
               << " s, to t = " << p.table.endTime() << " s; shaking ends at " << p.endOfShaking << " s)\n";
+    if (window) {
+        const std::string cut = motionCutWarning(*window, p.table, p.endOfShaking);
+        if (!cut.empty()) std::cout << cut << '\n';
+        else
+            std::cout << "    applied whole by the run: stage '" << window->stage << "' from t = " << window->start << " s, the shaking to t = "
+                      << window->start + p.endOfShaking << " s, before " << window->end << " s (" << window->endReason << ")\n";
+    }
     // The pulse class of the motion as read (before processing and scaling: independent of targetPGA).
     GroundMotionAnalysis an = analyseGroundMotion(p.processed, o.analysis, &p.source.acceleration);
     if (!p.source.orientationPartner.empty() && o.analysis.pulseIdentification) {
@@ -148,6 +158,9 @@ int main(int argc, char** argv)
         const Dictionary dict = Dictionary::readFile(dictFile);
         dict.markUsed("FoamFile");
         const Options o = readOptions(dict, c);
+        // The run that will apply the motion: warn where it cuts the motion (system/controlDict, if any).
+        std::optional<ShakingWindow> window;
+        if (c.hasControlDict()) window = shakingWindow(c.controlDict());
         const auto outRoot = c.postProcessing("groundMotion");
 
         if (dict.found("suite")) {
@@ -161,7 +174,7 @@ int main(int argc, char** argv)
                 const std::string name = members[i].motion.name;
                 std::cout << "Member " << i + 1 << " of " << members.size() << ": " << name << '\n';
                 const PreparedGroundMotion p = prepareGroundMotion(std::move(members[i].motion), o.processing, o.direction);
-                writeOutputs(p, o, c.constant() / "groundMotions" / name, outRoot / name, &lines);
+                writeOutputs(p, o, c.constant() / "groundMotions" / name, outRoot / name, &lines, window);
                 if (!members[i].note.empty()) lines.back() += " | " + members[i].note;
             }
             writeFileAtomically(outRoot / "suiteSummary", [&](std::ostream& os) {
@@ -180,7 +193,7 @@ int main(int argc, char** argv)
         const PreparedGroundMotion p = prepareGroundMotion(std::move(m), o.processing, o.direction);
         for (const auto& step : p.steps) std::cout << "    " << step << '\n';
         std::filesystem::create_directories(c.constant());
-        writeOutputs(p, o, c.constant() / "groundMotion", outRoot, nullptr);
+        writeOutputs(p, o, c.constant() / "groundMotion", outRoot, nullptr, window);
         std::cout << "End\n";
         return 0;
     });

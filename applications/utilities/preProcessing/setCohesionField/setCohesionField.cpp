@@ -5,7 +5,8 @@
 // .gp) and postProcessing/setCohesionField/<field>Summary. An optional sub-dictionary
 // crossCorrelatedField { field frictionAngle; distribution ...; mean ...; CoV ...; coefficient r; }
 // writes a second field with the same autocorrelation whose underlying Gaussian field has the
-// point-wise correlation r with the first one (c and phi).
+// point-wise correlation r with the first one (c and phi). A field's `mean` defaults to the entry of
+// the same name in constant/materialProperties (cohesion, frictionAngle): one source for the soil.
 //
 //   setCohesionField [-case DIR] [-realization I] [-uniform] [-dict FILE]
 
@@ -18,7 +19,9 @@
 #include "particles/ParticleCloud.hpp"
 #include "randomFields/RandomField.hpp"
 
+#include <cmath>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 using namespace periSlide;
@@ -64,6 +67,43 @@ void write(const Case& c, const ParticleCloud& cloud, OutputField& f, const std:
     else std::cerr << "--> WARNING: " << pic.message << std::endl;
 }
 
+/// The mean of the field `name` of `d` (the dictionary, or its crossCorrelatedField): `mean` where it
+/// is given (it wins), else constant/materialProperties' entry of the same name (cohesion,
+/// frictionAngle, ...), so that the soil's strength has one source. Says which on the log, and warns
+/// where both are given and disagree (the field, not materialProperties, is what pdFoam then uses).
+void resolveMean(Dictionary& d, const std::string& name, const std::string& units, const Case& c)
+{
+    const auto file = c.constant() / "materialProperties";
+    std::optional<Dictionary> materials;
+    if (std::filesystem::exists(file)) materials = readDictionaryFile(file);
+    const bool inCase = materials && materials->found(name);
+    if (d.found("mean")) {
+        const double mean = d.get<double>("mean");
+        std::cout << "Mean " << name << " " << mean << " " << units << " from " << d.valueLocation("mean").str();
+        if (inCase) {
+            const double m = materials->get<double>(name);
+            if (std::abs(mean - m) > 1e-12 * std::max(std::abs(mean), std::abs(m))) {
+                std::cout << "\n--> WARNING: " << d.valueLocation("mean").str() << ": mean " << mean << " " << units << " differs from "
+                          << materials->valueLocation(name).str() << ": " << name << " " << m << " " << units
+                          << "; pdFoam takes the field written here, slopeStability and strengthReduction the uniform " << m;
+            } else {
+                std::cout << " (the same as constant/materialProperties)";
+            }
+        }
+        std::cout << std::endl;
+        return;
+    }
+    if (!inCase)
+        throw InputError(d.where(), "no mean for the field " + name + ": give mean in the dictionary, or " + name +
+                                        " in constant/materialProperties" + (materials ? "" : " (the case has none)"));
+    const double m = materials->get<double>(name);
+    const bool logNormal = d.getWordOrDefault("distribution", "logNormal", {"normal", "logNormal"}) == "logNormal";
+    if (logNormal && !(m > 0)) throw InputError(materials->valueLocation(name), "a log-normal field needs mean > 0");
+    d.set("mean", materials->entry(name).values);
+    std::cout << "Mean " << name << " " << m << " " << units << " from " << materials->valueLocation(name).str()
+              << " (no mean in the dictionary)" << std::endl;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -79,10 +119,11 @@ int main(int argc, char** argv)
         const Case c(args.casePath());
         const auto dictPath = args.dictPath();
         std::cout << "Reading " << dictPath.string() << std::endl;
-        const Dictionary dict = readDictionaryFile(dictPath, "dictionary");
+        Dictionary dict = readDictionaryFile(dictPath, "dictionary");
         dict.markUsed("FoamFile");
         OutputField first{dict.getOrDefault<std::string>("field", "cohesion"), "", {}, Dictionary()};
         first.units = unitsOf(dict, first.name);
+        resolveMean(dict, first.name, first.units, c);
         const bool uniform =
             args.found("uniform") || dict.getWordOrDefault("mode", "random", {"random", "uniform"}) == "uniform";
 
@@ -115,9 +156,10 @@ int main(int argc, char** argv)
             std::optional<Marginal> secondMarginal;
             double coefficient = 0;
             if (dict.found("crossCorrelatedField")) {
-                const Dictionary& x = dict.subDict("crossCorrelatedField");
+                Dictionary& x = dict.subDict("crossCorrelatedField");
                 second = OutputField{x.get<std::string>("field"), "", {}, Dictionary()};
                 second->units = unitsOf(x, second->name);
+                resolveMean(x, second->name, second->units, c);
                 secondMarginal = Marginal::fromDictionary(x);
                 coefficient = x.get<double>("coefficient");
                 if (!(coefficient >= -1 && coefficient <= 1))
