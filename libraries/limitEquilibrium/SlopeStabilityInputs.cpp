@@ -202,11 +202,12 @@ CircleSearch readSearch(const Dictionary* d, const GroundProfile& ground, std::o
                 << s.centreMin.y() << ", into the ground (its surface is up to y = " << top
                 << " over the box's x): centres belong above the slope\n";
     } else {
-        // The default box: over the ground's width, from a tenth of the slope's height above its
-        // highest point to three heights above it.
+        // The default box: over the ground's width, from a tenth of the slope's height (top - base)
+        // above its highest point to three heights above it. (One height wider at each end found
+        // worse circles on the tutorials' slopes: the search refines only around the grid's best.)
         s.centreMin = {ground.xMin(), ground.yMax() + 0.1 * h};
         s.centreMax = {ground.xMax(), ground.yMax() + 3 * h};
-        log << "Search box of trial centres (default: over the ground, 0.1 to 3 heights above its top): (" << s.centreMin.x() << ' '
+        log << "Search box of trial centres (default: over the ground's width, 0.1 to 3 heights above its top): (" << s.centreMin.x() << ' '
             << s.centreMin.y() << ") to (" << s.centreMax.x() << ' ' << s.centreMax.y() << ")\n";
     }
     if (d) {
