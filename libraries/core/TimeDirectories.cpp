@@ -1,5 +1,7 @@
 #include "core/TimeDirectories.hpp"
 
+#include "core/Dictionary.hpp"
+#include "core/FoamFile.hpp"
 #include "core/Token.hpp"
 
 #include <algorithm>
@@ -72,12 +74,13 @@ TimeSelection TimeSelection::parse(const std::string& spec)
     return sel;
 }
 
-bool TimeSelection::selects(double t) const
+bool TimeSelection::selects(double t, double tolerance) const
 {
-    // Times are compared with a relative tolerance, since names are rounded to timePrecision.
+    // Names are rounded to timePrecision and a step may not land on the time asked for: half a
+    // step of it is the time directory asked for.
     for (const auto& r : ranges_) {
-        double tolLo = 1e-9 * std::max(1.0, std::abs(r.lo));
-        double tolHi = 1e-9 * std::max(1.0, std::abs(r.hi));
+        const double tolLo = tolerance > 0 ? tolerance : std::max(1e-12, 1e-6 * std::abs(r.lo));
+        const double tolHi = tolerance > 0 ? tolerance : std::max(1e-12, 1e-6 * std::abs(r.hi));
         if (t >= r.lo - tolLo && t <= r.hi + tolHi) return true;
     }
     return false;
@@ -89,7 +92,7 @@ std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& all, co
     for (const auto& t : all) {
         if (options.noZero && t.value == 0.0) continue;
         bool chosen = !options.times && !options.latestTime;
-        if (options.times && options.times->selects(t.value)) chosen = true;
+        if (options.times && options.times->selects(t.value, options.tolerance)) chosen = true;
         if (chosen) out.push_back(t);
     }
     if (options.latestTime && !all.empty()) {
@@ -98,6 +101,56 @@ std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& all, co
         if (!present && !(options.noZero && last.value == 0.0)) out.push_back(last);
     }
     return out;
+}
+
+} // namespace periSlide
+
+namespace periSlide {
+
+namespace {
+std::optional<double> timeInfoEntry(const std::filesystem::path& caseDir, const std::string& key)
+{
+    const auto file = caseDir / "postProcessing" / "pdFoam" / "timeInfo";
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) return std::nullopt;
+    try {
+        const Dictionary info = readDictionaryFile(file);
+        if (!info.found(key)) return std::nullopt;
+        return info.get<double>(key);
+    } catch (const Error&) {
+        return std::nullopt; // unreadable: as if absent
+    }
+}
+} // namespace
+
+double caseTimeStep(const std::filesystem::path& caseDir)
+{
+    const auto dt = timeInfoEntry(caseDir, "deltaT");
+    return dt && *dt > 0 ? *dt : -1;
+}
+
+std::optional<double> caseShakingStartTime(const std::filesystem::path& caseDir)
+{
+    return timeInfoEntry(caseDir, "shakingStartTime");
+}
+
+std::vector<TimeDirectory> selectCaseTimes(const std::filesystem::path& caseDir, TimeSelectOptions options)
+{
+    const auto all = listTimeDirectories(caseDir);
+    const double dt = caseTimeStep(caseDir);
+    if (options.tolerance <= 0 && dt > 0) options.tolerance = 0.5 * dt;
+    auto chosen = selectTimes(all, options);
+    if (chosen.empty() && (options.times || options.latestTime)) {
+        std::string message = std::string(options.times ? "-time" : "-latestTime") + " selects no time directory of " +
+                              caseDir.string() + " (";
+        message += dt > 0 ? "tolerance half a step, " + timeName(0.5 * dt, 3) + " s" : std::string("tolerance 1e-6 relative");
+        message += options.noZero ? ", without 0" : "";
+        message += "); it has";
+        if (all.empty()) message += " none";
+        for (const auto& t : all) message += " " + t.name;
+        throw Error(message);
+    }
+    return chosen;
 }
 
 } // namespace periSlide

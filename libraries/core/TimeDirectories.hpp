@@ -29,7 +29,9 @@ public:
     TimeSelection() = default;
     /// Parse the -time argument; a bad item is an Error naming it.
     static TimeSelection parse(const std::string& spec);
-    bool selects(double t) const;
+    /// Whether t lies in a range widened by `tolerance` (> 0: seconds; <= 0: 1e-6 x the time
+    /// asked for, the names' 6 significant digits).
+    bool selects(double t, double tolerance = -1) const;
     bool empty() const { return ranges_.empty(); }
 
 private:
@@ -44,9 +46,23 @@ struct TimeSelectOptions {
     bool latestTime = false;             // -latestTime
     bool noZero = false;                 // -noZero
     bool constant = false;               // reserved: OpenFOAM's -constant
+    double tolerance = -1;               // of -time, see TimeSelection::selects
 };
 
 /// Apply -time / -latestTime / -noZero to a sorted list. -latestTime with -time keeps both.
 std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& all, const TimeSelectOptions& options);
+
+/// The time step of the run that wrote caseDir's times (pdFoam's postProcessing/pdFoam/timeInfo),
+/// or -1 when unknown.
+double caseTimeStep(const std::filesystem::path& caseDir);
+
+/// The time the case's ground motion began (its record time 0: pdFoam's shakingStartTime in
+/// postProcessing/pdFoam/timeInfo), when a shaking stage has begun.
+std::optional<double> caseShakingStartTime(const std::filesystem::path& caseDir);
+
+/// The time directories of caseDir that `options` select, -time with a tolerance of half the
+/// case's time step (1e-6 relative when it is unknown). A -time or -latestTime that selects
+/// nothing is an Error listing the times there are (so that nothing is written from it).
+std::vector<TimeDirectory> selectCaseTimes(const std::filesystem::path& caseDir, TimeSelectOptions options);
 
 } // namespace periSlide

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <limits>
 #include <memory>
 #include <numbers>
 
@@ -279,7 +280,21 @@ template <int Dim> void ExplicitSolver<Dim>::advanceStage(const SolverSettings& 
 template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings, double dt, const Case* c, std::ostream& log)
 {
     auto& s = state_;
-    const std::int64_t nTotal = std::llround(settings.endTime / dt);
+    // endTime in whole steps, and what remains as a shorter last step (none when it is whole).
+    const auto [nTotal, lastStep] = settings.endSteps(dt);
+    auto now = [&] { return static_cast<double>(s.step) * dt + s.partial; };
+    auto atEnd = [&] { return s.step > nTotal || (s.step == nTotal && s.partial >= lastStep); };
+    if (!restartRead_.empty() && restartTime_ >= 0) {
+        // The restart counts steps: of another deltaT (another deltaT or writeInterval in the
+        // controlDict since), they would be another time.
+        if (std::abs(restartTime_ - now()) > 1e-6 * dt)
+            throw IOError(restartRead_.string(), "restart state at t = " + formatNumber(restartTime_) + " s is step " +
+                                                     std::to_string(s.step) + ", t = " + formatNumber(now()) +
+                                                     " s with this deltaT " + formatNumber(dt) +
+                                                     " s: written with another time step (deltaT or writeInterval changed "
+                                                     "since?); set them back, or start again from t = 0 (Allclean)");
+        restartTime_ = -1; // checked once: a later run() of this solver goes on from its own state
+    }
     const std::int64_t writeEvery = settings.writeIntervalSteps(dt);
     const int timePrecision = c ? c->outputSettings().timePrecision : 6;
     auto dampingOf = [&](const StageSettings& st) {
@@ -298,6 +313,7 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
     std::optional<OutputRetention> retention;
     struct WriteTime {
         std::int64_t step = -1;
+        double partial = 0;
         std::string name;
         bool restart = false;
         std::vector<bool> fields;
@@ -310,8 +326,8 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
         if (!resumed.empty()) {
             retention->resumedFrom(resumed);
             // Its restart is the state now: a run that ends here need not rewrite it.
-            if (resumed == timeName(s.step * dt, timePrecision))
-                newest = {s.step, resumed, true, std::vector<bool>(fieldNames.size(), false)};
+            if (resumed == timeName(now(), timePrecision))
+                newest = {s.step, s.partial, resumed, true, std::vector<bool>(fieldNames.size(), false)};
         }
     }
     auto secondsSince = [](std::chrono::steady_clock::time_point start) {
@@ -330,8 +346,8 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
     // end from, or written as the last in the loop), only what it lacks.
     auto writeNow = [&](bool last) {
         if (!c) return;
-        const bool again = newest.step == s.step;
-        bool restart = last || s.step % restartEvery == 0;
+        const bool again = newest.step == s.step && newest.partial == s.partial;
+        bool restart = last || (s.partial == 0 && s.step % restartEvery == 0);
         std::vector<bool> fields = last && settings.writeAllFieldsAtEnd ? every : selected;
         if (again) {
             restart = restart && !newest.restart;
@@ -340,7 +356,7 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
         if (!restart && std::find(fields.begin(), fields.end(), true) == fields.end()) return;
         const auto start = std::chrono::steady_clock::now();
         waitForPublication();
-        const std::string name = timeName(s.step * dt, timePrecision);
+        const std::string name = timeName(now(), timePrecision);
         if (!again && !restart) {
             // A restart/ already there is another run's (or an incomplete one): beside this run's
             // fields it would resume another history.
@@ -349,9 +365,9 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
             if (ec) throw IOError((c->timePath(name) / "restart").string(), "cannot remove an earlier run's restart: " + ec.message());
         }
         publishing = std::make_unique<DeferredPublication>();
-        write(*c, name, s.step * dt, log, fields, restart);
+        write(*c, name, now(), log, fields, restart);
         publishing->publishInBackground();
-        inFlight = {s.step, name, restart, fields};
+        inFlight = {s.step, s.partial, name, restart, fields};
         if (again) {
             newest.restart = newest.restart || restart;
             for (std::size_t k = 0; k < fields.size(); ++k) newest.fields[k] = newest.fields[k] || fields[k];
@@ -363,30 +379,68 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
     };
     std::int64_t announced = -1;
     const auto nStages = static_cast<std::int64_t>(settings.stages.size());
-    while (s.step < nTotal && s.stage < nStages) {
+    if (c) writeTimeInfo(*c, settings, dt);
+    while (!atEnd() && s.stage < nStages) {
         const StageSettings& st = settings.stages[s.stage];
+        // A stage with a duration ends on the step nearest to it; one without runs to endTime.
+        const std::int64_t stageEnd =
+            st.duration > 0 ? s.stageStartStep + std::llround(st.duration / dt) : std::numeric_limits<std::int64_t>::max();
         if (announced != s.stage) {
             log << "    stage " << st.name << (st.geostatic ? " (geostatic)" : " (dynamic)") << ": damping " << dampingOf(st)
                 << " 1/s" << (st.groundMotion ? ", ground motion on" : "")
                 << (st.elasticOnly ? ", elastic part of " + material_->type() + " only" : std::string()) << "\n";
             useStageMaterial(st);
             announced = s.stage;
+            if (st.groundMotion && groundMotion) {
+                if (s.shakingStartStep < 0) {
+                    s.shakingStartStep = s.stageStartStep;
+                    if (c) writeTimeInfo(*c, settings, dt);
+                }
+                // The record against what the stage applies of it: from its start to its duration or endTime.
+                const double start = static_cast<double>(s.stageStartStep) * dt;
+                const double stop = st.duration > 0 ? std::min(settings.endTime, static_cast<double>(stageEnd) * dt) : settings.endTime;
+                const double applied = std::max(0.0, stop - start), record = groundMotion->endTime();
+                log << "    ground motion: record time 0 is t = " << start << " s (shakingStartTime)\n";
+                if (record > applied + 0.5 * dt)
+                    log << "    warning: the ground motion is cut by " << (st.duration > 0 && stop < settings.endTime ? "the stage's duration" : "endTime")
+                        << ": the record lasts " << record << " s, stage " << st.name << " applies its first " << applied
+                        << " s (t = " << start << " to " << stop << " s); its last " << record - applied
+                        << " s are never applied\n";
+            }
         }
-        const std::int64_t stageEnd =
-            st.duration > 0 ? std::min<std::int64_t>(nTotal, s.stageStartStep + std::llround(st.duration / dt)) : nTotal;
         if (s.step >= stageEnd) {
             advanceStage(settings, log);
             continue;
         }
+        // Steps of dt; the last one, to an endTime between steps, shorter (and, resumed from such an
+        // end with a longer endTime, the first one completes it).
+        double h = dt;
+        const bool shortLast = s.step == nTotal;
+        if (shortLast) h = lastStep - s.partial;
+        else if (s.partial > 0) h = dt - s.partial;
         const double damping = dampingOf(st);
-        const double tau = static_cast<double>(s.step + 1 - s.stageStartStep) * dt;
-        step(dt, damping, bodyAcceleration(st, tau));
+        const double tau = h == dt && s.partial == 0 ? static_cast<double>(s.step + 1 - s.stageStartStep) * dt
+                                                     : static_cast<double>(s.step - s.stageStartStep) * dt + s.partial + h;
+        step(h, damping, bodyAcceleration(st, tau));
+        if (shortLast) {
+            --s.step; // step() counts whole steps
+            s.partial = lastStep;
+        } else {
+            s.partial = 0;
+        }
         if (firstFailure_ >= 0 && !failureAnnounced_) {
-            log << "    t = " << s.step * dt << ": first particle failure (section 2.3), particle " << firstFailure_ << " at ("
+            log << "    t = " << now() << ": first particle failure (section 2.3), particle " << firstFailure_ << " at ("
                 << model_.referencePositions()[firstFailure_].transpose() << ") in the reference configuration\n";
             failureAnnounced_ = true;
         }
         bool stageDone = false;
+        if (!st.geostatic) {
+            const double ke = kineticEnergy();
+            if (ke > s.peakDynamicKineticEnergy) {
+                s.peakDynamicKineticEnergy = ke;
+                s.peakDynamicTime = now();
+            }
+        }
         if (st.geostatic) {
             const double ke = kineticEnergy();
             s.peakKineticEnergy = std::max(s.peakKineticEnergy, ke);
@@ -396,10 +450,10 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
                 stageDone = true;
             }
         }
-        if (s.step % settings.logInterval == 0 || s.step == nTotal) {
+        if ((s.partial == 0 && s.step % settings.logInterval == 0) || atEnd()) {
             const double elapsed = secondsSince(wall0);
-            const double perStep = elapsed / static_cast<double>(s.step - firstStep);
-            log << "t = " << std::setprecision(6) << s.step * dt << "  step " << s.step << "  stage " << st.name
+            const double perStep = elapsed / static_cast<double>(std::max<std::int64_t>(1, s.step - firstStep));
+            log << "t = " << std::setprecision(6) << now() << "  step " << s.step << "  stage " << st.name
                 << "  kinetic energy " << kineticEnergy() << " J  max |U| " << maxSpeed() << " m/s  ETA "
                 << std::setprecision(3) << perStep * static_cast<double>(nTotal - s.step) << " s" << failureSummary() << contactSummary() << std::endl // flushed: a log file shows the progress
                 << std::setprecision(6);
@@ -409,8 +463,18 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
         if (stageDone) advanceStage(settings, log);
         // The run's last step: endTime, or the end of the last stage (whose end, e.g. a
         // displacement reset, follows at the next pass, after this write, as it always has).
-        const bool runEnds = s.step == nTotal || s.stage == nStages || (!stageDone && s.stage == nStages - 1 && s.step >= stageEnd);
-        if (s.step % writeEvery == 0 || runEnds) writeNow(runEnds);
+        const bool runEnds = atEnd() || s.stage == nStages || (!stageDone && s.stage == nStages - 1 && s.step >= stageEnd);
+        if ((s.partial == 0 && s.step % writeEvery == 0) || runEnds) writeNow(runEnds);
+    }
+    if (s.peakDynamicKineticEnergy > 0) {
+        const double ke = kineticEnergy(), fraction = ke / s.peakDynamicKineticEnergy;
+        if (fraction > restKineticEnergyFraction)
+            log << "    warning: the run ends before the slope comes to rest: kinetic energy " << ke << " J at t = " << now()
+                << " s is " << fraction << " of its peak " << s.peakDynamicKineticEnergy << " J (t = " << s.peakDynamicTime
+                << " s) in the dynamic stages, above " << restKineticEnergyFraction << " (at rest); a longer endTime lets it settle\n";
+        else
+            log << "    at rest at the end: kinetic energy " << ke << " J, " << fraction << " of its peak " << s.peakDynamicKineticEnergy
+                << " J (t = " << s.peakDynamicTime << " s), below " << restKineticEnergyFraction << "\n";
     }
     writeNow(true);
     const auto start = std::chrono::steady_clock::now();
@@ -505,8 +569,10 @@ void ExplicitSolver<Dim>::writeRestart(const std::filesystem::path& dir, double 
     files.emplace_back([&] { writeField(dir / "v", toVector3<Dim>(s.v), bin); });
     files.emplace_back([&] { writeField(dir / "a", toVector3<Dim>(s.a), bin); });
     files.emplace_back([&] { writeField(dir / "origin", toVector3<Dim>(s.origin), bin); });
-    files.emplace_back([&] { writeField(dir / "counters", std::vector<label>{s.step, s.stage, s.stageStartStep}, bin); });
-    files.emplace_back([&] { writeField(dir / "scalars", std::vector<double>{s.peakKineticEnergy, time}, bin); });
+    files.emplace_back([&] { writeField(dir / "counters", std::vector<label>{s.step, s.stage, s.stageStartStep, s.shakingStartStep}, bin); });
+    files.emplace_back([&] {
+        writeField(dir / "scalars", std::vector<double>{s.peakKineticEnergy, time, s.partial, s.peakDynamicKineticEnergy, s.peakDynamicTime}, bin);
+    });
     if (contact_) files.emplace_back([&] { writeField(dir / "contactDistance", contact_->pairDistances(), bin); });
     files.insert(files.end(), alsoWrite.begin(), alsoWrite.end());
     runConcurrently(files);
@@ -588,12 +654,18 @@ template <int Dim> void ExplicitSolver<Dim>::readRestart(const std::filesystem::
     for (std::size_t b = 0; b < intact.size(); ++b) s.bonds.intact[b] = static_cast<std::uint8_t>(intact[b]);
     const auto counters = readField<label>(dir / "counters");
     const auto scalars = readField<double>(dir / "scalars");
-    if (counters.size() != 3 || scalars.size() != 2 || s.x.size() != model_.nParticles())
+    // (3 counters and 2 scalars: written before the shortened last step and the shaking start.)
+    if ((counters.size() != 3 && counters.size() != 4) || (scalars.size() != 2 && scalars.size() != 5) || s.x.size() != model_.nParticles())
         throw IOError((dir).string(), "restart state is incomplete or of another size");
     s.step = counters[0];
     s.stage = counters[1];
     s.stageStartStep = counters[2];
+    s.shakingStartStep = counters.size() > 3 ? counters[3] : -1;
     s.peakKineticEnergy = scalars[0];
+    restartTime_ = scalars[1];
+    s.partial = scalars.size() > 2 ? scalars[2] : 0.0;
+    s.peakDynamicKineticEnergy = scalars.size() > 2 ? scalars[3] : 0.0;
+    s.peakDynamicTime = scalars.size() > 2 ? scalars[4] : 0.0;
     // The reference data of particles that lost bonds, rebuilt from the intact flags (each depends
     // on its own flags only: the same bits as in the run that wrote the state).
     const auto& fam = model_.families();
@@ -611,6 +683,25 @@ template <int Dim> void ExplicitSolver<Dim>::readRestart(const std::filesystem::
     std::vector<Vec> f;
     model_.forcesFromStress(s.x, s.bonds, f);
     restartRead_ = dir;
+}
+
+template <int Dim> void ExplicitSolver<Dim>::writeTimeInfo(const Case& c, const SolverSettings& settings, double dt) const
+{
+    // What the readers of the case need of its times: the step (the -time tolerance is half of it)
+    // and the record time 0 of the ground motion (VTK field data, the run-out history).
+    Dictionary info;
+    info.setValue("deltaT", dt);
+    info.setValue("endTime", settings.endTime);
+    if (state_.shakingStartStep >= 0) {
+        info.setValue("shakingStartTime", static_cast<double>(state_.shakingStartStep) * dt);
+        info.setValue("shakingStartStep", state_.shakingStartStep);
+    }
+    const auto dir = c.postProcessing("pdFoam");
+    std::filesystem::create_directories(dir);
+    FoamFileHeader h;
+    h.object = "timeInfo";
+    h.location = "postProcessing/pdFoam";
+    writeDictionaryFile(dir / "timeInfo", info, h);
 }
 
 template <int Dim> std::string ExplicitSolver<Dim>::resumedTimeIn(const Case& c) const

@@ -29,10 +29,20 @@ template <int Dim> struct SolverState {
     std::int64_t stage = 0;
     std::int64_t stageStartStep = 0;
     double peakKineticEnergy = 0; // in the current (geostatic) stage
+    // Time is step x deltaT + partial: partial > 0 only after a shortened last step (an endTime
+    // that is not a whole number of steps), 0 <= partial < deltaT.
+    double partial = 0;
+    std::int64_t shakingStartStep = -1;  // the step the first ground-motion stage began at; -1: none yet
+    double peakDynamicKineticEnergy = 0; // in the dynamic stages, for the at-rest check at the end
+    double peakDynamicTime = 0;
     std::vector<Vec> x, v, a;
     std::vector<Vec> origin;      // D = x - origin (origin = X, or x after a displacement reset)
     BondState<Dim> bonds;
 };
+
+/// The run ends "at rest" when its kinetic energy is below this fraction of its peak in the
+/// dynamic stages; above it, pdFoam's log warns that the slope is still moving.
+inline constexpr double restKineticEnergyFraction = 1e-3;
 
 template <int Dim> class ExplicitSolver {
 public:
@@ -81,6 +91,10 @@ public:
     double mass(std::size_t i) const { return rho_ * model_.volumes()[i]; }
 
     /// Run all stages to settings.endTime, logging to `log`; writes into the case when given.
+    /// Steps of dt (pdFoam passes SolverSettings::adjustedDeltaT), and a shorter last one when
+    /// endTime is not a whole number of them. In the log: a warning when the ground motion outlasts
+    /// its stage, and one when the run ends before the kinetic energy has fallen below
+    /// restKineticEnergyFraction of its peak in the dynamic stages.
     void run(const SolverSettings& settings, double dt, const Case* c, std::ostream& log);
 
     /// The per-particle fields a write time can hold, in the order written: D, U, sigma, damage,
@@ -122,6 +136,9 @@ private:
     std::int64_t firstFailure_ = -1;  // the first particle to fail in this run (announced once in the log)
     bool failureAnnounced_ = false;
     std::filesystem::path restartRead_; // the restart/ folder the state was read from, if any
+    double restartTime_ = -1;           // the time the restart read was written at
+    /// <case>/postProcessing/pdFoam/timeInfo: deltaT and (once known) the shaking stage's start.
+    void writeTimeInfo(const Case& c, const SolverSettings& settings, double dt) const;
 };
 
 extern template class ExplicitSolver<2>;

@@ -97,6 +97,27 @@ SolverSettings SolverSettings::read(const Dictionary& d)
     return s;
 }
 
+SolverSettings::TimeStep SolverSettings::adjustedDeltaT(double dt) const
+{
+    if (!writeByTime) return {dt, ""};
+    const double ratio = writeInterval / dt, whole = std::round(ratio);
+    if (whole >= 1 && std::abs(ratio - whole) <= 1e-9 * whole) return {dt, ""};
+    const double n = std::ceil(ratio);
+    const double adjusted = writeInterval / n;
+    std::ostringstream why;
+    why << std::setprecision(6) << "shortened from " << dt << " s to writeInterval " << writeInterval << " s / "
+        << static_cast<std::int64_t>(n) << " steps, so that every write time is a whole number of steps";
+    return {adjusted, why.str()};
+}
+
+SolverSettings::EndSteps SolverSettings::endSteps(double dt) const
+{
+    const double n = endTime / dt, whole = std::round(n);
+    if (std::abs(n - whole) <= 1e-6) return {std::llround(whole), 0.0};
+    const auto full = static_cast<std::int64_t>(std::floor(n));
+    return {full, endTime - static_cast<double>(full) * dt};
+}
+
 std::int64_t SolverSettings::writeIntervalSteps(double dt) const
 {
     if (!writeByTime) return std::max<std::int64_t>(1, std::llround(writeInterval));

@@ -96,6 +96,22 @@ struct SolverSettings {
     /// Read the solver keys of system/controlDict (boundaryConditions, rigidGround and contact are
     /// read by the solver itself).
     static SolverSettings read(const Dictionary& controlDict);
+    /// The time step the run takes for a wanted (user's or stable) dt: with writeControl runTime,
+    /// dt shortened once to writeInterval / ceil(writeInterval / dt), so that every write time is a
+    /// whole number of steps (never longer than dt; dt itself when it divides writeInterval to
+    /// 1e-9); with timeStep, dt. `why` says what was done, for the log ("" when dt is kept).
+    struct TimeStep {
+        double deltaT;
+        std::string why;
+    };
+    TimeStep adjustedDeltaT(double dt) const;
+    /// endTime as whole steps of dt and the remainder, a shortened last step (0 when endTime is a
+    /// whole number of steps to 1e-6 of a step).
+    struct EndSteps {
+        std::int64_t fullSteps;
+        double lastStep;
+    };
+    EndSteps endSteps(double dt) const;
     /// Steps between writes for time step dt.
     std::int64_t writeIntervalSteps(double dt) const;
     /// Steps between restarts: a whole multiple of writeIntervalSteps(dt), so restarts fall on write times.

@@ -73,6 +73,13 @@ void exportCaseToVtk(const Case& c, const ParticleCloud& cloud, const VtkExportO
     writeVtu(vtkDir / referenceFile, cloud.positions, reference);
     log << "Wrote " << (vtkDir / referenceFile).string() << " (reference configuration)\n";
 
+    // The ground motion's record time 0 with every frame of a case that shook (record time = time -
+    // shakingStartTime); nothing without it, as before.
+    std::vector<FieldDataValue> fieldData;
+    if (const auto start = caseShakingStartTime(c.root())) {
+        fieldData.push_back({"shakingStartTime", *start});
+        log << "shakingStartTime " << *start << " s (the ground motion's record time 0) as field data of every frame\n";
+    }
     std::vector<PvdEntry> series;
     for (const auto& t : options.times) {
         const fs::path dir = c.timePath(t.name);
@@ -106,7 +113,7 @@ void exportCaseToVtk(const Case& c, const ParticleCloud& cloud, const VtkExportO
             }
         }
         const std::string file = name + "_" + t.name + ".vtu";
-        writeVtu(vtkDir / file, points, arrays);
+        writeVtu(vtkDir / file, points, arrays, fieldData);
         series.push_back({t.value, file});
         log << "Time " << t.name << ": wrote " << (vtkDir / file).string() << " (" << (moved ? "current" : "reference")
             << " positions; fields:";

@@ -38,10 +38,15 @@ void writeRunoutHistory(const Case& c, const RunoutDefinition& definition, const
 {
     const auto dir = c.postProcessing("runout");
     const auto dat = dir / "runout.dat";
+    // The ground motion's record time 0, when the case shook: record time = time - shakingStartTime.
+    const auto shakingStart = caseShakingStartTime(c.root());
     writeFileAtomically(dat, [&](std::ostream& os) {
         os << "# Run-out distance against time, written by computeRunout\n"
-           << "# definition: " << definition.describe() << "\n"
-           << "# time [s]    runout [m]    maxHorizontalDisplacement [m]\n"
+           << "# definition: " << definition.describe() << "\n";
+        if (shakingStart)
+            os << std::setprecision(10) << "# shakingStartTime " << *shakingStart
+               << " s: the ground motion's record time 0 (record time = time - shakingStartTime)\n";
+        os << "# time [s]    runout [m]    maxHorizontalDisplacement [m]\n"
            << std::setprecision(10);
         for (const auto& s : history.samples) os << s.time << ' ' << s.runout << ' ' << s.maxHorizontalDisplacement << '\n';
     });
@@ -59,6 +64,7 @@ void writeRunoutHistory(const Case& c, const RunoutDefinition& definition, const
     summary.setValue("finalMaxHorizontalDisplacement", last.maxHorizontalDisplacement);
     summary.setValue("peakRunout", peak->runout);
     summary.setValue("peakTime", peak->time);
+    if (shakingStart) summary.setValue("shakingStartTime", *shakingStart);
     FoamFileHeader h;
     h.location = "postProcessing/runout";
     writeDictionaryFile(dir / "runoutSummary", summary, h);

@@ -6,6 +6,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -65,7 +66,8 @@ template <class T> vtkSmartPointer<vtkAbstractArray> toVtkArray(const std::strin
 
 } // namespace
 
-void writeVtu(const std::filesystem::path& path, const std::vector<Vector3>& points, const std::vector<PointDataArray>& data)
+void writeVtu(const std::filesystem::path& path, const std::vector<Vector3>& points, const std::vector<PointDataArray>& data,
+              const std::vector<FieldDataValue>& fieldData)
 {
     const vtkIdType n = static_cast<vtkIdType>(points.size());
     vtkNew<vtkPoints> vtkPts;
@@ -86,6 +88,13 @@ void writeVtu(const std::filesystem::path& path, const std::vector<Vector3>& poi
             throw Error("VTK output: the field '" + array.name + "' has " + std::to_string(array.size()) + " values for " +
                         std::to_string(points.size()) + " particles");
         grid->GetPointData()->AddArray(std::visit([&](const auto& v) { return toVtkArray(array.name, v); }, array.values));
+    }
+
+    for (const auto& value : fieldData) {
+        vtkNew<vtkDoubleArray> array;
+        array->SetName(value.name.c_str());
+        array->InsertNextValue(value.value);
+        grid->GetFieldData()->AddArray(array);
     }
 
     vtkNew<vtkXMLUnstructuredGridWriter> writer;

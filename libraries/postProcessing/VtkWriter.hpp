@@ -21,7 +21,14 @@ struct PointDataArray {
 
 /// Write particles and their point data to a .vtu file (atomically). Symmetric tensors are
 /// reordered to VTK's convention (XX YY ZZ XY YZ XZ) so that ParaView shows the right components.
-void writeVtu(const std::filesystem::path& path, const std::vector<Vector3>& points, const std::vector<PointDataArray>& data);
+/// One value for the whole grid (VTK field data), e.g. shakingStartTime.
+struct FieldDataValue {
+    std::string name;
+    double value;
+};
+
+void writeVtu(const std::filesystem::path& path, const std::vector<Vector3>& points, const std::vector<PointDataArray>& data,
+              const std::vector<FieldDataValue>& fieldData = {});
 
 struct PvdEntry {
     double time;

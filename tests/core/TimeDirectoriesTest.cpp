@@ -59,3 +59,78 @@ TEST(TimeDirectories, SelectionByRangesLatestAndNoZero)
     EXPECT_THROW(TimeSelection::parse("2:1"), Error);
     EXPECT_THROW(TimeSelection::parse("abc"), Error);
 }
+
+namespace {
+// The gravity slope's old write times, 556 steps of 0.9 ms apart (0.5004, 1.0008, ...), in a case
+// whose postProcessing/pdFoam/timeInfo gives that step (or none: `withStep` false).
+struct OldGravitySlope {
+    test::TemporaryDirectory dir;
+    explicit OldGravitySlope(bool withStep)
+    {
+        std::filesystem::create_directory(dir.path() / "0");
+        for (int k = 1; k <= 10; ++k) std::filesystem::create_directory(dir.path() / timeName(k * 556 * 9e-4));
+        if (withStep) dir.write("postProcessing/pdFoam/timeInfo", "deltaT 9e-4;\nendTime 5;\n");
+    }
+    std::vector<std::string> select(const std::string& spec, bool noZero = false) const
+    {
+        TimeSelectOptions o;
+        o.times = TimeSelection::parse(spec);
+        o.noZero = noZero;
+        return names(selectCaseTimes(dir.path(), o));
+    }
+};
+
+std::string selectionError(const std::filesystem::path& root, const std::string& spec)
+{
+    TimeSelectOptions o;
+    o.times = TimeSelection::parse(spec);
+    try {
+        selectCaseTimes(root, o);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+} // namespace
+
+TEST(TimeDirectories, TimeSelectsWithinHalfTheCaseStep)
+{
+    // Half a step is 0.45 ms: 0.5004 is 0.5 (0.4 ms off), 1.0008 is not 1 (0.8 ms off), and the
+    // range 0.5:2 reaches 1.5012 but not 2.0016.
+    OldGravitySlope slope(true);
+    EXPECT_EQ(slope.select("0.5"), (std::vector<std::string>{"0.5004"}));
+    EXPECT_EQ(slope.select("0.5:2"), (std::vector<std::string>{"0.5004", "1.0008", "1.5012"}));
+    EXPECT_EQ(slope.select("0.5, 5.0042"), (std::vector<std::string>{"0.5004", "5.004"}));
+    EXPECT_EQ(slope.select(":1"), (std::vector<std::string>{"0", "0.5004"}));
+    EXPECT_EQ(slope.select(":1.0004"), (std::vector<std::string>{"0", "0.5004", "1.0008"}));
+    EXPECT_EQ(slope.select("4.5:", true), (std::vector<std::string>{"4.5036", "5.004"}));
+    const std::string error = selectionError(slope.dir.path(), "1");
+    EXPECT_NE(error.find("tolerance half a step, 0.00045 s"), std::string::npos) << error;
+    EXPECT_NE(error.find("it has 0 0.5004 1.0008 1.5012 2.0016"), std::string::npos) << error;
+}
+
+TEST(TimeDirectories, WithoutTheStepTheToleranceIsRelative)
+{
+    // 1e-6 of the time asked for: 5.004000001 is 5.004, 0.5 is not 0.5004.
+    OldGravitySlope slope(false);
+    EXPECT_EQ(slope.select("5.004000001"), (std::vector<std::string>{"5.004"}));
+    const std::string error = selectionError(slope.dir.path(), "0.5");
+    EXPECT_NE(error.find("-time selects no time directory"), std::string::npos) << error;
+    EXPECT_NE(error.find("tolerance 1e-6 relative"), std::string::npos) << error;
+    EXPECT_NE(error.find("it has 0 0.5004 1.0008 1.5012 2.0016 2.502 3.0024 3.5028 4.0032 4.5036 5.004"), std::string::npos) << error;
+}
+
+TEST(TimeDirectories, ALatestTimeOfACaseWithoutTimesIsAnError)
+{
+    test::TemporaryDirectory dir;
+    std::filesystem::create_directory(dir.path() / "constant");
+    TimeSelectOptions o;
+    EXPECT_TRUE(selectCaseTimes(dir.path(), o).empty()); // no selection asked: nothing, no error
+    o.latestTime = true;
+    try {
+        selectCaseTimes(dir.path(), o);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("it has none"), std::string::npos) << e.what();
+    }
+}

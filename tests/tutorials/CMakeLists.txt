@@ -46,7 +46,7 @@ add_test(NAME blockParticles_reportsTyposWithFileAndLine
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/runs)
 
 # Every application answers -help with its options, one line each.
-foreach(app blockParticles renumberParticles pdToVTK pdFoam computeRunout surfaceProfile pdDictionary pdStudy strengthReduction)
+foreach(app blockParticles renumberParticles pdToVTK pdFoam computeRunout surfaceProfile pdDictionary pdListTimes pdStudy strengthReduction)
   add_test(NAME ${app}_help COMMAND ${app} -help)
   set_tests_properties(${app}_help PROPERTIES PASS_REGULAR_EXPRESSION "-case DIR +the case folder")
 endforeach()

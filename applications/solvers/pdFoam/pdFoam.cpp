@@ -15,6 +15,7 @@
 
 #include <omp.h>
 
+#include <iomanip>
 #include <iostream>
 
 using namespace periSlide;
@@ -76,15 +77,18 @@ template <int Dim> int solve(const Case& c, const ParticleCloud& cloud)
     control.checkAllKeysUsed("pdFoam");
 
     const double cfl = solver.cflTimeStep(), stable = solver.stableTimeStep();
-    const double dt = settings.deltaT > 0 ? settings.deltaT : 0.5 * stable;
+    const double wanted = settings.deltaT > 0 ? settings.deltaT : 0.5 * stable;
     std::cout << "Time step: CFL dx/c_p = " << cfl << " s, stability bound 2/omega_max = " << stable << " s (power iteration"
-              << (solver.contact() ? ", with the contact springs' bound" : "") << "); deltaT = " << dt << " s"
+              << (solver.contact() ? ", with the contact springs' bound" : "") << "); deltaT = " << wanted << " s"
               << (settings.deltaT > 0 ? "" : " (0.5 x bound)") << "\n";
-    if (dt > stable && !settings.allowUnstableDeltaT)
+    if (wanted > stable && !settings.allowUnstableDeltaT)
         throw InputError(control.entry("deltaT").where,
-                         "deltaT " + formatNumber(dt) + " s is above the stable time step " + formatNumber(stable) + " s" +
+                         "deltaT " + formatNumber(wanted) + " s is above the stable time step " + formatNumber(stable) + " s" +
                              (solver.contact() ? " (with the contact springs: a smaller contact stiffnessFactor raises it)" : "") +
                              " (set allowUnstableDeltaT true to insist)");
+    // Write times on whole steps (writeControl runTime): the step shortened once, never lengthened.
+    const auto [dt, why] = settings.adjustedDeltaT(wanted);
+    if (!why.empty()) std::cout << std::setprecision(9) << "    deltaT = " << dt << " s: " << why << "\n" << std::setprecision(6);
     std::cout << settings.describeOutput(dt, solver.outputFieldNames()) << "\n"; // (an unknown writeFields name stops here)
 
     bool resumed = false;
@@ -106,7 +110,12 @@ template <int Dim> int solve(const Case& c, const ParticleCloud& cloud)
         solver.initialiseAccelerations(solver.bodyAcceleration(st, 0.0));
         std::cout << "Stage " << st.name << " starts at step 0\n";
     }
-    std::cout << "Running to endTime " << settings.endTime << " s (" << std::llround(settings.endTime / dt) << " steps)\n";
+    const auto end = settings.endSteps(dt);
+    std::cout << "Running to endTime " << settings.endTime << " s (" << end.fullSteps << " steps";
+    if (end.lastStep > 0)
+        std::cout << std::setprecision(9) << " and a last step shortened to " << end.lastStep
+                  << " s: endTime is not a whole number of steps" << std::setprecision(6);
+    std::cout << ")\n";
     solver.run(settings, dt, &c, std::cout);
     return 0;
 }

@@ -34,7 +34,7 @@ int main(int argc, char** argv)
         if (args.found("overlay")) options.overlay = args.option("overlay");
         if (args.found("range")) options.range = parseColourRange(args.option("range"));
 
-        auto times = selectTimes(c.times(), args.timeOptions());
+        auto times = selectCaseTimes(c.root(), args.timeOptions());
         if (times.empty()) throw Error("plotParticles: no time directory selected in " + c.root().string());
         for (const auto& t : times) drawParticlePicture(c, cloud, t, options, std::cout);
         std::cout << "End\n";

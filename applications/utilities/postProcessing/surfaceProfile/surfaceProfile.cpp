@@ -58,6 +58,7 @@ int main(int argc, char** argv)
         std::cout << "Bins of " << s.binWidth << " m along x, heights above " << s.groundLevel
                   << " m; the front is the far edge of the last bin with at least " << s.minimumCount << " particles\n\n";
 
+        const auto times = selectCaseTimes(c.root(), args.timeOptions()); // (before anything is written)
         const auto dir = c.postProcessing("surfaceProfile");
         const SurfaceProfile initial = surfaceProfile(cloud.positions, s);
         writeProfile(dir / "initial.dat", "0 (reference)", initial);
@@ -67,7 +68,7 @@ int main(int argc, char** argv)
         summary.setValue("initialHeight", initial.largestHeight);
         std::string plot = "plot " + gnuplotQuoted(dir / "initial.dat") + " using 1:2 with lines lw 2 dt 2 lc rgb 'black' title 'initial'";
         double finalFront = initial.front, finalHeight = initial.largestHeight, finalTime = 0;
-        for (const auto& t : selectTimes(c.times(), args.timeOptions())) {
+        for (const auto& t : times) {
             const auto D = readDisplacementField(c, t.name, cloud.size());
             if (!D) continue;
             std::vector<Vector3> x(cloud.size());

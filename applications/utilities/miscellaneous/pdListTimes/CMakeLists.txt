@@ -1,0 +1,1 @@
+periSlide_add_application(pdListTimes DEPENDS core)
