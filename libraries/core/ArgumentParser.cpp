@@ -34,7 +34,7 @@ void ArgumentParser::addDictOption(const std::string& defaultName)
 
 void ArgumentParser::addTimeOptions()
 {
-    addOption("time", "RANGES", "only these times, e.g. 0.5, 0.5:2, :2, 1,2,3");
+    addOption("time", "RANGES", "only these times, e.g. 0.5, 0.5:2, :2, 1,2,3 (to half a step; none matching: an error)");
     addBoolOption("latestTime", "only the latest time directory");
     addBoolOption("noZero", "leave out the 0 time directory");
 }

@@ -399,12 +399,19 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
                 // The record against what the stage applies of it: from its start to its duration or endTime.
                 const double start = static_cast<double>(s.stageStartStep) * dt;
                 const double stop = st.duration > 0 ? std::min(settings.endTime, static_cast<double>(stageEnd) * dt) : settings.endTime;
-                const double applied = std::max(0.0, stop - start), record = groundMotion->endTime();
+                // The motion ends at its last non-zero acceleration (the table may go on in zeros:
+                // prepareGroundMotion pads it).
+                const auto& values = groundMotion->values();
+                const auto& times = groundMotion->times();
+                std::size_t last = values.size();
+                while (last > 0 && values[last - 1] == 0.0) --last;
+                const double record = last == 0 ? 0.0 : times[std::min(last, times.size() - 1)];
+                const double applied = std::max(0.0, stop - start);
                 log << "    ground motion: record time 0 is t = " << start << " s (shakingStartTime)\n";
                 if (record > applied + 0.5 * dt)
                     log << "    warning: the ground motion is cut by " << (st.duration > 0 && stop < settings.endTime ? "the stage's duration" : "endTime")
-                        << ": the record lasts " << record << " s, stage " << st.name << " applies its first " << applied
-                        << " s (t = " << start << " to " << stop << " s); its last " << record - applied
+                        << ": its acceleration lasts " << record << " s (record time), stage " << st.name << " applies its first "
+                        << applied << " s (t = " << start << " to " << stop << " s); its last " << record - applied
                         << " s are never applied\n";
             }
         }

@@ -45,10 +45,13 @@ SolverSettings byRunTime(double endTime, double interval)
     return settings;
 }
 
-std::unique_ptr<ExplicitSolver<2>> runSlope(const SolverSettings& settings, double dt, const Case* c, std::ostream& log)
+// With `paddedTo`, the record's table goes on in zeros to that time (as prepareGroundMotion pads it).
+std::unique_ptr<ExplicitSolver<2>> runSlope(const SolverSettings& settings, double dt, const Case* c, std::ostream& log,
+                                            double paddedTo = 0)
 {
     ParticleCloud cloud;
     auto solver = test::shakenSlope(cloud, 30, 8);
+    if (paddedTo > 0) solver->groundMotion = TimeSeriesTable({0, 0.05, 0.1, 0.2, paddedTo}, {0, 3, -2, 0, 0});
     solver->initialiseAccelerations(Eigen::Vector2d(0, -9.81));
     solver->run(settings, dt, c, log);
     return solver;
@@ -211,10 +214,11 @@ TEST(TimeControl, TheShakingStartIsWrittenAndACutGroundMotionIsAWarning)
     ASSERT_NE(text.find("warning: the ground motion is cut by endTime"), std::string::npos) << text;
     EXPECT_NEAR(numberAfter(text, "its last "), 0.2 - (0.12 - start), 1e-5);
 
-    // To 0.32 s the record (to 0.1 + 0.2 s) is applied whole: no warning.
+    // To 0.33 s the motion (to 0.1 + 0.2 s) is applied whole: no warning, though its table goes on
+    // in zeros to 2 s.
     OutputCase longer;
     std::ostringstream longLog;
-    runSlope(byRunTime(0.33, 0.03), dt, &longer.c, longLog);
+    runSlope(byRunTime(0.33, 0.03), dt, &longer.c, longLog, 2.0);
     EXPECT_EQ(longLog.str().find("ground motion is cut"), std::string::npos) << longLog.str();
     EXPECT_NE(longLog.str().find("record time 0 is t = "), std::string::npos);
 }

@@ -37,7 +37,7 @@ stats=postProcessing/study/statistics
 [ "$(pdDictionary "$stats" -entry all/count -value)" = "$members" ] || fail "$stats does not count $members members"
 for m in cases/*/; do
     t=$(pdDictionary "$m/postProcessing/runout/runoutSummary" -entry finalTime -value)
-    awk -v t="$t" -v e="$endTime" 'BEGIN { d = t - e; if (d < 0) d = -d; exit !(d < 0.005) }' || fail "$m ends at $t s, not $endTime s"
+    awk -v t="$t" -v e="$endTime" 'BEGIN { d = t - e; if (d < 0) d = -d; exit !(d < 1e-6 * e) }' || fail "$m ends at $t s, not $endTime s (times land on those asked for)"
 done
 for table in members.dat groupTable.dat; do [ -s "postProcessing/study/$table" ] || fail "no postProcessing/study/$table"; done
 if command -v gnuplot > /dev/null 2>&1; then
