@@ -478,7 +478,8 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
         if (fraction > restKineticEnergyFraction)
             log << "    warning: the run ends before the slope comes to rest: kinetic energy " << ke << " J at t = " << now()
                 << " s is " << fraction << " of its peak " << s.peakDynamicKineticEnergy << " J (t = " << s.peakDynamicTime
-                << " s) in the dynamic stages, above " << restKineticEnergyFraction << " (at rest); a longer endTime lets it settle\n";
+                << " s) in the dynamic stages, above " << restKineticEnergyFraction << " (at rest), max |U| " << maxSpeed()
+                << " m/s; a longer endTime lets it settle (an undamped elastic body rings on: compare the run-out's last write times)\n";
         else
             log << "    at rest at the end: kinetic energy " << ke << " J, " << fraction << " of its peak " << s.peakDynamicKineticEnergy
                 << " J (t = " << s.peakDynamicTime << " s), below " << restKineticEnergyFraction << "\n";
