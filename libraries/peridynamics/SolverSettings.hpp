@@ -25,7 +25,8 @@
 //                                   // contact between unbonded particles, see ShortRangeContact.hpp
 //                                   // (stiffnessFactor 4, radiusFactor 0.9, referenceFactor 0.9, skin 0.3)
 //
-// Stages run in order; time runs on across them (t = step x deltaT). A geostatic stage applies
+// Stages run in order; time runs on across them (t = step x deltaT, deltaT as adjustedDeltaT
+// makes it; an endTime between steps is reached by a shortened last step, see endSteps). A geostatic stage applies
 // gravity with viscous damping (force -c rho v; c defaults to 2 omega_1 of the lowest vertical mode,
 // pi c_p / (2 H)) and ends when the kinetic energy has fallen below kineticEnergyTolerance times its
 // peak in the stage, or after its duration. With elasticOnly true it integrates the stresses with
