@@ -25,7 +25,8 @@
 //                                   // contact between unbonded particles, see ShortRangeContact.hpp
 //                                   // (stiffnessFactor 4, radiusFactor 0.9, referenceFactor 0.9, skin 0.3)
 //
-// Stages run in order; time runs on across them (t = step x deltaT). A geostatic stage applies
+// Stages run in order; time runs on across them (t = step x deltaT, deltaT as adjustedDeltaT
+// makes it; an endTime between steps is reached by a shortened last step, see endSteps). A geostatic stage applies
 // gravity with viscous damping (force -c rho v; c defaults to 2 omega_1 of the lowest vertical mode,
 // pi c_p / (2 H)) and ends when the kinetic energy has fallen below kineticEnergyTolerance times its
 // peak in the stage, or after its duration. With elasticOnly true it integrates the stresses with
@@ -96,6 +97,22 @@ struct SolverSettings {
     /// Read the solver keys of system/controlDict (boundaryConditions, rigidGround and contact are
     /// read by the solver itself).
     static SolverSettings read(const Dictionary& controlDict);
+    /// The time step the run takes for a wanted (user's or stable) dt: with writeControl runTime,
+    /// dt shortened once to writeInterval / ceil(writeInterval / dt), so that every write time is a
+    /// whole number of steps (never longer than dt; dt itself when it divides writeInterval to
+    /// 1e-9); with timeStep, dt. `why` says what was done, for the log ("" when dt is kept).
+    struct TimeStep {
+        double deltaT;
+        std::string why;
+    };
+    TimeStep adjustedDeltaT(double dt) const;
+    /// endTime as whole steps of dt and the remainder, a shortened last step (0 when endTime is a
+    /// whole number of steps to 1e-6 of a step).
+    struct EndSteps {
+        std::int64_t fullSteps;
+        double lastStep;
+    };
+    EndSteps endSteps(double dt) const;
     /// Steps between writes for time step dt.
     std::int64_t writeIntervalSteps(double dt) const;
     /// Steps between restarts: a whole multiple of writeIntervalSteps(dt), so restarts fall on write times.
