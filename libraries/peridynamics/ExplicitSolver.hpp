@@ -41,8 +41,10 @@ template <int Dim> struct SolverState {
 };
 
 /// The run ends "at rest" when its kinetic energy is below this fraction of its peak in the
-/// dynamic stages; above it, pdFoam's log warns that the slope is still moving.
-inline constexpr double restKineticEnergyFraction = 1e-3;
+/// dynamic stages; above it, pdFoam's log warns that the slope is still moving. Not lower: an
+/// undamped elastic body rings on after the slide has stopped (the seismic slope keeps 4.7e-3 of
+/// its peak at 38 s while its run-out no longer changes).
+inline constexpr double restKineticEnergyFraction = 1e-2;
 
 template <int Dim> class ExplicitSolver {
 public:

@@ -234,7 +234,7 @@ TEST(TimeControl, ARunThatEndsBeforeTheSlopeIsAtRestIsAWarning)
     EXPECT_NEAR(numberAfter(text, "rest: kinetic energy "), moving->kineticEnergy(), 1e-5 * moving->kineticEnergy());
 
     // With a damping of 200 1/s in the shaking stage, v falls as exp(-200 t), the kinetic energy
-    // as exp(-400 t): 0.3 s after the pulse it is far below 1e-3 of its peak.
+    // as exp(-400 t): 0.3 s after the pulse it is far below the at-rest fraction of its peak.
     auto damped = byRunTime(0.6, 0.03);
     damped.stages[1].dampingCoefficient = 200;
     std::ostringstream dampedLog;
