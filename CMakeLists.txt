@@ -26,10 +26,10 @@ option(PERISLIDE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PERISLIDE_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Boost 1.74 REQUIRED)
+find_package(Boost 1.74 REQUIRED) # header-only: Boost.CRC (libraries/studies/RecordChecksum)
 find_package(GSL REQUIRED)
 find_package(OpenMP REQUIRED)
-find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(MPI REQUIRED COMPONENTS CXX) # pdStudy run -parallel (libraries/studies/MpiRunner)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
 # The time loop is written for the vector units of the CPU it runs on (AVX2, AVX-512 where there
@@ -77,6 +77,8 @@ function(periSlide_add_application name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS})
+  # Listed for the tests that every application answers -help and is bash-completed.
+  set_property(GLOBAL APPEND PROPERTY PERISLIDE_APPLICATIONS ${name})
   install(TARGETS ${name} RUNTIME DESTINATION bin)
 endfunction()
 

@@ -1,5 +1,14 @@
 include(GoogleTest)
 
+# The test executables (suites, benchmarks) go to build/tests/bin, away from the applications'
+# build/bin that etc/bashrc puts on PATH: a user typing `coreTests -help` should not run a suite.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
+# A build folder made before they moved holds them in build/bin too: removed, so that they leave PATH.
+file(GLOB staleTestExecutables ${PROJECT_BINARY_DIR}/bin/*Tests ${PROJECT_BINARY_DIR}/bin/randomFieldsBenchmark)
+if(staleTestExecutables)
+  file(REMOVE ${staleTestExecutables})
+endif()
+
 # Where data that the project may not ship lies (real PEER records, ...). Tests that need it skip
 # with a message when it is absent, so that a user's clone still passes.
 set(PERISLIDE_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with shared test data (optional)")

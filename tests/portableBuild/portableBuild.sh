@@ -24,6 +24,6 @@ cmake --build "$out" -j2 --target peridynamicsTests druckerPragerTests constitut
     { tail -50 "$out.build.log"; exit 1; }
 if grep -q "warning:" "$out.build.log"; then grep "warning:" "$out.build.log" | head; exit 1; fi
 for suite in constitutiveTests druckerPragerTests peridynamicsTests; do
-    "$out/bin/$suite" --gtest_brief=1
+    "$out/tests/bin/$suite" --gtest_brief=1
 done
 echo "portableBuild: all suites pass for PERISLIDE_ARCH='$arch'"

@@ -45,10 +45,5 @@ set_tests_properties(tutorial_studies_groundMotionTypes_realRecords PROPERTIES T
 add_test(NAME blockParticles_reportsTyposWithFileAndLine
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/runs)
 
-# Every application answers -help with its options, one line each.
-foreach(app blockParticles renumberParticles pdToVTK pdFoam computeRunout surfaceProfile pdDictionary pdStudy strengthReduction)
-  add_test(NAME ${app}_help COMMAND ${app} -help)
-  set_tests_properties(${app}_help PROPERTIES PASS_REGULAR_EXPRESSION "-case DIR +the case folder")
-endforeach()
 add_test(NAME pdToVTK_missingCaseIsAnError COMMAND pdToVTK -case ${CMAKE_CURRENT_BINARY_DIR}/noSuchCase)
 set_tests_properties(pdToVTK_missingCaseIsAnError PROPERTIES WILL_FAIL TRUE)

@@ -3,7 +3,7 @@
 //   cloud3D: 1,000,000 points (a 100 x 100 x 100 lattice, dx 1 m), Theta = (20, 20, 4) m
 // MLE_exponential_circulant: the non-separable exponential model, nodal field by circulant embedding.
 // "Setup" is the once-per-point-set cost (factorisation, weights), "Realisation" one field.
-// Run: build-*/bin/randomFieldsBenchmark [--benchmark_filter=slope]
+// Run: build/tests/bin/randomFieldsBenchmark [--benchmark_filter=slope]
 
 #include "TestPoints.hpp"
 
@@ -11,7 +11,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <iostream>
 #include <sstream>
+#include <string>
 
 using namespace periSlide;
 
@@ -84,4 +86,26 @@ BENCHMARK_CAPTURE(realisation, cloud3D_spectral100, "spectral", "modes 100;", &c
 
 } // namespace
 
-BENCHMARK_MAIN();
+// Google Benchmark's main, with -help as every PeriSlide executable takes it (the library only
+// knows --help, and stops at a single-dash flag as unrecognised).
+int main(int argc, char** argv)
+{
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "-help" || a == "--help" || a == "-h") {
+            std::cout << "Usage: randomFieldsBenchmark [--benchmark_filter=REGEX] [--benchmark_OPTION=VALUE ...]\n\n"
+                         "Time for one realisation of the method paper's random field, per generator (Google Benchmark).\n\n"
+                         "Options:\n"
+                         "  --benchmark_filter=REGEX  only the benchmarks whose name matches, e.g. slope\n"
+                         "  --benchmark_list_tests    list the benchmarks and exit\n"
+                         "  --benchmark_format=F      console, json or csv\n"
+                         "  -help                 print this usage and exit\n";
+            return 0;
+        }
+    }
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
