@@ -145,6 +145,20 @@ Dictionary readHeader(const std::string& text, Lexer& lexer, const std::string& 
     return header;
 }
 
+/// The header's dimensions, if it has them (a bracketed list of 7 integers, or OpenFOAM's 5).
+std::optional<Dimensions> headerDimensions(const Dictionary& header, const std::string& file)
+{
+    const Entry* e = header.findEntry("dimensions");
+    if (!e) return std::nullopt;
+    std::string text = "[";
+    if (e->values.size() == 1 && e->values[0].isList())
+        for (const auto& v : e->values[0].items) text += (v.isNumber() ? v.text : std::string("?")) + " ";
+    auto d = Dimensions::parse(text + "]");
+    if (!d)
+        throw InputError(e->where, "dimensions must be [kg m s K mol A cd], 7 integers as [0 1 -1 0 0 0 0], in " + file);
+    return d;
+}
+
 } // namespace
 
 template <class T>
@@ -155,6 +169,13 @@ void writeField(const std::filesystem::path& path, const std::vector<T>& values,
     header.object = path.filename().string();
     header.location = options.location;
     header.format = options.format;
+    if constexpr (!isLabel<T>) {
+        const auto quantity = options.quantity ? options.quantity : fieldQuantity(header.object);
+        if (quantity) {
+            header.dimensions = quantity->dimensions.toString();
+            header.unit = quantity->unit;
+        }
+    }
     writeFileAtomically(path, [&](std::ostream& os) {
         writeFoamFileHeader(os, header);
         os << values.size() << "\n(";
@@ -195,6 +216,7 @@ template <class T> std::vector<T> readField(const std::filesystem::path& path)
     if (cls != FieldTraits<T>::className)
         throw InputError({file, 1, 1}, "the field is of class '" + cls + "', expected '" + FieldTraits<T>::className + "'");
     WriteFormat format = parseWriteFormat(header.getOrDefault<std::string>("format", "ascii"), {file, 1, 1});
+    headerDimensions(header, file); // a malformed one is an error here too
 
     Token sizeToken = lexer.next();
     label n = -1;
@@ -246,6 +268,13 @@ std::string fieldClass(const std::filesystem::path& path)
     Lexer lexer(text, path.string());
     Dictionary header = readHeader(text, lexer, path.string());
     return header.getOrDefault<std::string>("class", "");
+}
+
+std::optional<Dimensions> fieldDimensions(const std::filesystem::path& path)
+{
+    const std::string text = readFileToString(path);
+    Lexer lexer(text, path.string());
+    return headerDimensions(readHeader(text, lexer, path.string()), path.string());
 }
 
 template void writeField<double>(const std::filesystem::path&, const std::vector<double>&, const FieldWriteOptions&);

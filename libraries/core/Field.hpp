@@ -5,6 +5,7 @@
 // Ascii writes `writePrecision` significant digits; binary writes the raw little-endian bytes
 // between the parentheses and round-trips bit for bit.
 
+#include "core/FieldUnits.hpp"
 #include "core/FoamFile.hpp"
 
 #include <Eigen/Core>
@@ -12,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +50,9 @@ struct FieldWriteOptions {
     WriteFormat format = WriteFormat::ascii;
     int precision = 6;       // significant digits in ascii
     std::string location;    // written in the header, e.g. "0.6"
+    // The header's `dimensions`: by default those of the file's name (core/FieldUnits), none for
+    // an unknown name and for labels.
+    std::optional<FieldQuantity> quantity = std::nullopt;
 };
 
 /// Write a field file atomically.
@@ -59,5 +64,9 @@ template <class T> std::vector<T> readField(const std::filesystem::path& path);
 
 /// The FoamFile class of a field file ("scalarField", ...), read from its header only.
 std::string fieldClass(const std::filesystem::path& path);
+
+/// The `dimensions` of a field file's header; nullopt where it has none (files written before
+/// PeriSlide wrote them, labels). A `dimensions` that is not 7 integers is an InputError.
+std::optional<Dimensions> fieldDimensions(const std::filesystem::path& path);
 
 } // namespace periSlide

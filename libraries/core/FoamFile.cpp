@@ -26,6 +26,8 @@ void writeFoamFileHeader(std::ostream& os, const FoamFileHeader& h)
     os << "    class       " << h.className << ";\n";
     if (!h.location.empty()) os << "    location    \"" << h.location << "\";\n";
     if (!h.object.empty()) os << "    object      " << h.object << ";\n";
+    if (!h.dimensions.empty())
+        os << "    dimensions  " << h.dimensions << ";" << (h.unit.empty() ? "" : "  // " + h.unit) << "\n";
     os << "}\n// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n\n";
 }
 

@@ -20,6 +20,8 @@ struct FoamFileHeader {
     std::string object;
     std::string location;      // e.g. "constant/particles" or "0.6"; empty: not written
     WriteFormat format = WriteFormat::ascii;
+    std::string dimensions = "";  // a field's "[0 1 0 0 0 0 0]" (core/FieldUnits); empty: not written
+    std::string unit = "";        // its unit, written as a comment after the dimensions ("m")
 };
 
 /// Write the banner and the FoamFile dictionary.

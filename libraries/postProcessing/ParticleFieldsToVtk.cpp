@@ -23,7 +23,7 @@ std::vector<PointDataArray> referenceArrays(const ParticleCloud& cloud)
 {
     std::vector<PointDataArray> arrays;
     arrays.push_back({"material", cloud.material});
-    arrays.push_back({"volume", cloud.volumes});
+    arrays.push_back({"volume", cloud.volumes, unitOf("volume", std::nullopt)});
     arrays.push_back({"globalId", cloud.globalId});
     for (const auto& [name, members] : cloud.sets) {
         std::vector<label> flag(cloud.size(), 0);
@@ -57,6 +57,7 @@ std::optional<PointDataArray> readParticleField(const std::filesystem::path& fil
         why = std::to_string(a.size()) + " values for " + std::to_string(nParticles) + " particles";
         return std::nullopt;
     }
+    if (cls != "labelField") a.unit = unitOf(a.name, fieldDimensions(file));
     return a;
 }
 
@@ -93,6 +94,15 @@ void exportCaseToVtk(const Case& c, const ParticleCloud& cloud, const VtkExportO
             names.push_back(a->name);
             arrays.push_back(std::move(*a));
         }
+        // At t = 0 the particles are at rest in the reference configuration: D and U are zero.
+        // Written there (0/ holds the inputs only), so that ParaView's reader, which lists the
+        // arrays of the first frame, offers them from the start.
+        if (t.value == 0.0)
+            for (const char* zero : {"D", "U"})
+                if (std::none_of(arrays.begin(), arrays.end(), [&](const PointDataArray& a) { return a.name == zero; })) {
+                    arrays.push_back({zero, std::vector<Vector3>(cloud.size(), Vector3::Zero()), unitOf(zero, std::nullopt)});
+                    names.push_back(std::string(zero) + "(zero)");
+                }
 
         std::vector<Vector3> points = cloud.positions;
         bool moved = false;

@@ -5,7 +5,12 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
+#include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationStringKey.h>
+#include <vtkStringArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -24,6 +29,15 @@ std::size_t PointDataArray::size() const
 }
 
 namespace {
+
+template <class T> vtkSmartPointer<vtkAbstractArray> toVtkArray(const std::string& name, const std::vector<T>& values);
+
+vtkSmartPointer<vtkAbstractArray> toVtkArray(const PointDataArray& array)
+{
+    auto a = std::visit([&](const auto& v) { return toVtkArray(array.name, v); }, array.values);
+    if (!array.unit.empty()) a->GetInformation()->Set(vtkDataArray::UNITS_LABEL(), array.unit.c_str());
+    return a;
+}
 
 template <class T> vtkSmartPointer<vtkAbstractArray> toVtkArray(const std::string& name, const std::vector<T>& values)
 {
@@ -45,6 +59,8 @@ template <class T> vtkSmartPointer<vtkAbstractArray> toVtkArray(const std::strin
         } else if constexpr (std::is_same_v<T, Vector3>) {
             a->SetNumberOfComponents(3);
             a->SetNumberOfTuples(n);
+            static const char* names[3] = {"X", "Y", "Z"};
+            for (int c = 0; c < 3; ++c) a->SetComponentName(c, names[c]);
             for (vtkIdType i = 0; i < n; ++i) a->SetTuple3(i, values[i][0], values[i][1], values[i][2]);
         } else {
             // OpenFOAM order xx xy xz yy yz zz -> VTK's symmetric tensor order XX YY ZZ XY YZ XZ.
@@ -85,8 +101,13 @@ void writeVtu(const std::filesystem::path& path, const std::vector<Vector3>& poi
         if (array.size() != points.size())
             throw Error("VTK output: the field '" + array.name + "' has " + std::to_string(array.size()) + " values for " +
                         std::to_string(points.size()) + " particles");
-        grid->GetPointData()->AddArray(std::visit([&](const auto& v) { return toVtkArray(array.name, v); }, array.values));
+        grid->GetPointData()->AddArray(toVtkArray(array));
     }
+    vtkNew<vtkStringArray> units;
+    units->SetName("units");
+    for (const auto& array : data)
+        if (!array.unit.empty()) units->InsertNextValue(array.name + " [" + array.unit + "]");
+    if (units->GetNumberOfValues() > 0) grid->GetFieldData()->AddArray(units);
 
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
     writer->SetInputData(grid);

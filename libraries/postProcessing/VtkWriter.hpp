@@ -12,15 +12,20 @@
 
 namespace periSlide {
 
-/// One point-data array: a name and the values of one of the field types.
+/// One point-data array: a name, the values of one of the field types and their unit ("m", "Pa",
+/// "-"; empty: none, as for labels).
 struct PointDataArray {
     std::string name;
     std::variant<std::vector<double>, std::vector<Vector3>, std::vector<SymmTensor>, std::vector<label>> values;
+    std::string unit = "";
     std::size_t size() const;
 };
 
 /// Write particles and their point data to a .vtu file (atomically). Symmetric tensors are
-/// reordered to VTK's convention (XX YY ZZ XY YZ XZ) so that ParaView shows the right components.
+/// reordered to VTK's convention (XX YY ZZ XY YZ XZ) so that ParaView shows the right components;
+/// vectors' components are named X Y Z, tensors' XX ... XZ. Each array's unit is its
+/// vtkDataArray::UNITS_LABEL (an information key the XML file keeps), and the field data array
+/// `units` lists "name [unit]" for every array that has one (ParaView's Information panel shows it).
 void writeVtu(const std::filesystem::path& path, const std::vector<Vector3>& points, const std::vector<PointDataArray>& data);
 
 struct PvdEntry {

@@ -3,6 +3,7 @@
 #include "core/AtomicFile.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
+#include "core/FieldUnits.hpp"
 #include "core/GnuplotFigure.hpp"
 
 #include <algorithm>
@@ -141,7 +142,7 @@ struct Writer {
         const std::size_t tallest = *std::max_element(counts.begin(), counts.end());
         std::ostringstream os;
         os << "set title " << gp("Histogram of " + scalar() + " (" + std::to_string(all.count) + " members)") << "\n"
-           << "set xlabel " << gp(scalar()) << "\nset ylabel 'members per bin'\nset y2label 'sample number'\n"
+           << "set xlabel " << gp(labelWithUnit(scalar())) << "\nset ylabel 'members per bin'\nset y2label 'sample number'\n"
            << "set ytics nomirror\nset y2tics\nset yrange [0:" << 1.15 * static_cast<double>(tallest) << "]\nset y2range [0:"
            << all.count + 1 << "]\nset grid\nset offsets graph 0.02, graph 0.02, 0, 0\n"
            << "set style fill transparent solid 0.35 border\nset key outside top center horizontal\n"
@@ -187,7 +188,7 @@ struct Writer {
         });
         table(dat);
         std::ostringstream os;
-        os << "set title " << gp(scalar() + " per group") << "\nset ylabel " << gp(scalar()) << "\nset grid ytics\n"
+        os << "set title " << gp(scalar() + " per group") << "\nset ylabel " << gp(labelWithUnit(scalar())) << "\nset grid ytics\n"
            << "set style fill solid 0.3 border\nset style boxplot outliers pointtype 6\nset boxwidth 0.5\n"
            << "set xrange [0.4:" << groups.size() + 0.6 << "]\nset xtics (";
         for (std::size_t k = 0; k < groups.size(); ++k) os << (k ? ", " : "") << gp(st.groups[groups[k]].name) << ' ' << k + 1;
@@ -213,9 +214,9 @@ struct Writer {
             os << "\n";
         };
         os << "set multiplot layout 2,1\nset grid\nset key outside right\nset xlabel 'number of members n'\n"
-           << "set title " << gp("Running mean of " + scalar()) << "\nset ylabel 'mean'\n";
+           << "set title " << gp("Running mean of " + scalar()) << "\nset ylabel " << gp(fieldQuantity(scalar()) ? "mean [" + fieldQuantity(scalar())->unit + "]" : std::string("mean")) << "\n";
         plot(2);
-        os << "set title " << gp("Running coefficient of variation of " + scalar()) << "\nset ylabel 'CoV'\n";
+        os << "set title " << gp("Running coefficient of variation of " + scalar()) << "\nset ylabel 'CoV [-]'\n";
         plot(4);
         os << "unset multiplot\n";
         figure("convergence.png", os.str(), options.height * 4 / 3);
@@ -229,7 +230,7 @@ struct Writer {
         const std::size_t all = st.groups.size() - 1;
         const std::string level = formatNumber(100 * (1 - st.options.exceedanceAlpha));
         std::ostringstream os;
-        os << "set title " << gp("Exceedance probability of " + scalar()) << "\nset xlabel " << gp(scalar())
+        os << "set title " << gp("Exceedance probability of " + scalar()) << "\nset xlabel " << gp(labelWithUnit(scalar()))
            << "\nset ylabel 'P(X > x)'\nset yrange [0:1.02]\nset grid\nset key top right\nset offsets graph 0.03, graph 0.03, 0, 0\n"
            << "plot " << gnuplotQuoted(dat) << " index " << all << " using 1:3 with steps dt 2 lc rgb 'gray40' title "
            << gp("DKW " + level + " % band (all)") << ", \\\n     '' index " << all << " using 1:4 with steps dt 2 lc rgb 'gray40' notitle";
@@ -277,7 +278,7 @@ struct Writer {
         table(dat);
         std::ostringstream os;
         os << "set title " << gp(scalar() + " per " + recordFactor + ", one series per " + seriesFactor) << "\nset xlabel " << gp(recordFactor)
-           << "\nset ylabel " << gp(scalar()) << "\nset grid ytics\nset key outside right\nset offsets 0, 0, graph 0.05, graph 0.05\n"
+           << "\nset ylabel " << gp(labelWithUnit(scalar())) << "\nset grid ytics\nset key outside right\nset offsets 0, 0, graph 0.05, graph 0.05\n"
            << "set xrange [0.5:" << recordLevels.size() + 0.5 << "]\nset xtics (";
         for (std::size_t r = 0; r < recordLevels.size(); ++r) os << (r ? ", " : "") << gp(recordLevels[r]) << ' ' << r + 1;
         os << ")" << (recordLevels.size() > 6 ? " rotate by -30" : "") << "\nplot ";
@@ -322,7 +323,7 @@ struct Writer {
         });
         table(dat);
         std::ostringstream os;
-        os << "set title " << gp(scalar() + " against " + name) << "\nset xlabel " << gp(name) << "\nset ylabel " << gp(scalar())
+        os << "set title " << gp(scalar() + " against " + name) << "\nset xlabel " << gp(labelWithUnit(name)) << "\nset ylabel " << gp(labelWithUnit(scalar()))
            << "\nset grid\nset key top left\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nplot ";
         for (std::size_t k = 0; k < G; ++k) {
             const std::size_t gi = first + k;

@@ -1,5 +1,6 @@
 // pdToVTK: the written files, read back with VTK's own XML reader, hold the same points (reference
-// + D) and the same field values; symmetric tensors land in VTK's component order.
+// + D) and the same field values; symmetric tensors land in VTK's component order; the arrays
+// carry their units and component names, and the t = 0 frame D and U (zero).
 
 #include "particles/ParticleGenerator.hpp"
 #include "postProcessing/ParticleFieldsToVtk.hpp"
@@ -9,12 +10,17 @@
 #include <gtest/gtest.h>
 
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationStringKey.h>
+#include <vtkStringArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -146,6 +152,92 @@ TEST_P(PdToVtk, CollectionListsEveryTimeInOrder)
     ASSERT_NE(second, std::string::npos) << pvd;
     EXPECT_LT(first, second);
     EXPECT_NE(pvd.find("file=\"slopeCase_0.6.vtu\""), std::string::npos);
+}
+
+// Units and component names as VTK's reader gives them back: vtkDataArray::UNITS_LABEL of each
+// array, the field data "units", the component names of vectors (X Y Z) and tensors (XX ... XZ).
+// The expected units are those of the quantities (a length in metres, a stress in pascals), not
+// the table of the code.
+TEST_P(PdToVtk, ArraysCarryUnitsAndComponentNames)
+{
+    ExportedCase ex(GetParam());
+    auto grid = readVtu(ex.root / "VTK" / "slopeCase_0.6.vtu");
+    auto unitOfArray = [&](const char* name) -> std::string {
+        vtkAbstractArray* a = grid->GetPointData()->GetAbstractArray(name);
+        if (!a) return "(no array)";
+        vtkInformation* info = a->GetInformation();
+        if (!info->Has(vtkDataArray::UNITS_LABEL())) return "(no unit)";
+        return info->Get(vtkDataArray::UNITS_LABEL());
+    };
+    EXPECT_EQ(unitOfArray("D"), "m");
+    EXPECT_EQ(unitOfArray("sigma"), "Pa");
+    EXPECT_EQ(unitOfArray("damage"), "-");
+    EXPECT_EQ(unitOfArray("volume"), "m^3");
+    EXPECT_EQ(unitOfArray("material"), "(no unit)"); // a label
+    auto* D = grid->GetPointData()->GetArray("D");
+    ASSERT_NE(D, nullptr);
+    ASSERT_EQ(D->GetNumberOfComponents(), 3);
+    for (int c = 0; c < 3; ++c) {
+        ASSERT_NE(D->GetComponentName(c), nullptr) << c;
+        EXPECT_EQ(std::string(D->GetComponentName(c)), std::string(1, "XYZ"[c]));
+    }
+    auto* sigma = grid->GetPointData()->GetArray("sigma");
+    const char* tensorNames[6] = {"XX", "YY", "ZZ", "XY", "YZ", "XZ"};
+    for (int c = 0; c < 6; ++c) EXPECT_EQ(std::string(sigma->GetComponentName(c)), tensorNames[c]);
+
+    auto* units = vtkStringArray::SafeDownCast(grid->GetFieldData()->GetAbstractArray("units"));
+    ASSERT_NE(units, nullptr);
+    std::vector<std::string> listed;
+    for (vtkIdType i = 0; i < units->GetNumberOfValues(); ++i) listed.push_back(units->GetValue(i));
+    EXPECT_NE(std::find(listed.begin(), listed.end(), "D [m]"), listed.end());
+    EXPECT_NE(std::find(listed.begin(), listed.end(), "sigma [Pa]"), listed.end());
+}
+
+// The t = 0 frame (0/ holds only the cohesion input) carries D and U, zero, with their units, so
+// that ParaView's reader, which lists the arrays of the first frame, offers them from the start.
+TEST_P(PdToVtk, TimeZeroCarriesZeroDisplacementAndVelocity)
+{
+    ExportedCase ex(GetParam());
+    auto grid = readVtu(ex.root / "VTK" / "slopeCase_0.vtu");
+    for (const char* name : {"D", "U"}) {
+        auto* a = grid->GetPointData()->GetArray(name);
+        ASSERT_NE(a, nullptr) << name;
+        ASSERT_EQ(a->GetNumberOfComponents(), 3) << name;
+        ASSERT_EQ(a->GetNumberOfTuples(), static_cast<vtkIdType>(ex.cloud.size())) << name;
+        for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+            for (int c = 0; c < 3; ++c) ASSERT_EQ(a->GetComponent(i, c), 0.0) << name << " " << i;
+    }
+    EXPECT_EQ(std::string(grid->GetPointData()->GetArray("U")->GetInformation()->Get(vtkDataArray::UNITS_LABEL())), "m/s");
+    // The points stay the reference positions there.
+    double p[3];
+    grid->GetPoint(5, p);
+    EXPECT_EQ(p[1], ex.cloud.positions[5][1]);
+}
+
+// A field file written before PeriSlide wrote dimensions (no `dimensions` in its header) still
+// becomes an array, with the unit its name has.
+TEST(PdToVtkOldFiles, FieldWithoutDimensionsKeepsItsNamesUnit)
+{
+    test::TemporaryDirectory dir;
+    const auto root = dir.path() / "old";
+    dir.write("old/system/controlDict", "writeFormat ascii;");
+    auto d = Dictionary::parse("dx 1; regions { s { type polygon; vertices ((0 0) (2 0) (2 1) (0 1)); } }", "blockParticlesDict");
+    const ParticleCloud cloud = generateParticles(d);
+    Case c(root);
+    writeParticleCloud(c, cloud);
+    std::string text = "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class vectorField;\n    object D;\n}\n" +
+                       std::to_string(cloud.size()) + "\n(\n";
+    for (std::size_t i = 0; i < cloud.size(); ++i) text += "(0.5 0 0)\n";
+    dir.write("old/1/D", text + ")\n");
+    VtkExportOptions options;
+    options.times = listTimeDirectories(root);
+    std::ostringstream log;
+    exportCaseToVtk(c, cloud, options, log);
+    auto grid = readVtu(root / "VTK" / "old_1.vtu");
+    auto* D = grid->GetPointData()->GetArray("D");
+    ASSERT_NE(D, nullptr) << log.str();
+    EXPECT_EQ(D->GetComponent(0, 0), 0.5);
+    EXPECT_EQ(std::string(D->GetInformation()->Get(vtkDataArray::UNITS_LABEL())), "m");
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, PdToVtk, ::testing::Values("ascii", "binary"));
