@@ -1,5 +1,7 @@
 #include "core/Case.hpp"
 
+#include "core/CompleteTimes.hpp"
+
 namespace periSlide {
 
 Case::Case(std::filesystem::path root) : root_(std::move(root)) {}
@@ -26,5 +28,7 @@ OutputSettings Case::outputSettings() const
         throw InputError(d.entry("timePrecision").where, "timePrecision must be between 1 and 17");
     return s;
 }
+
+std::vector<TimeDirectory> Case::completeTimes(std::ostream& notes) const { return completeTimeDirectories(root_, notes); }
 
 } // namespace periSlide

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <ostream>
 
 namespace periSlide {
 
@@ -35,7 +36,11 @@ public:
     /// The output settings of controlDict; the defaults (ascii, 6, 6) where controlDict has none.
     OutputSettings outputSettings() const;
 
+    /// Every time directory (the solver's restart search, renumberParticles' check).
     std::vector<TimeDirectory> times() const { return listTimeDirectories(root_); }
+    /// The time directories of complete write times, for the readers of results: a partial one
+    /// (a killed run's) is skipped with a note to `notes` (core/CompleteTimes).
+    std::vector<TimeDirectory> completeTimes(std::ostream& notes) const;
 
 private:
     std::filesystem::path root_;

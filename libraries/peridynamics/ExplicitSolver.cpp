@@ -1,6 +1,7 @@
 #include "peridynamics/ExplicitSolver.hpp"
 
 #include "core/AtomicFile.hpp"
+#include "core/CompleteTimes.hpp"
 #include "core/ConcurrentJobs.hpp"
 #include "core/DeferredPublication.hpp"
 #include "core/FoamFile.hpp"
@@ -461,6 +462,7 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
                                 bool withRestart) const
 {
     const auto dir = c.timePath(name);
+    removeTimeMarker(dir); // rewritten in place: partial until the new marker (core/CompleteTimes)
     const auto opts = c.outputSettings().fieldOptions(name);
     const auto names = outputFieldNames();
     std::vector<std::function<void()>> jobs;
@@ -478,6 +480,7 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
         std::filesystem::create_directories(dir);
         runConcurrently(jobs);
     }
+    writeTimeMarker(dir, time, name); // last: it marks the write time complete (core/CompleteTimes)
     log << "    wrote " << written << " to " << dir.string()
         << (DeferredPublication::current() ? " (synced to disk in the background)" : "") << "\n";
 }

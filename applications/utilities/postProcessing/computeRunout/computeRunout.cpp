@@ -34,7 +34,7 @@ int main(int argc, char** argv)
         dict.checkAllKeysUsed("computeRunout");
         std::cout << "Run-out: " << definition.describe() << "\n\n";
 
-        const RunoutHistory history = computeRunoutHistory(c, cloud, definition, selectTimes(c.times(), args.timeOptions()), std::cout);
+        const RunoutHistory history = computeRunoutHistory(c, cloud, definition, selectTimes(c.completeTimes(std::cout), args.timeOptions()), std::cout);
         writeRunoutHistory(c, definition, history, std::cout);
         std::cout << "End\n";
         return 0;

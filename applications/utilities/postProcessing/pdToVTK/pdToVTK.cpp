@@ -27,7 +27,7 @@ int main(int argc, char** argv)
 
         VtkExportOptions options;
         options.referencePositions = args.found("reference");
-        options.times = selectTimes(c.times(), args.timeOptions());
+        options.times = selectTimes(c.completeTimes(std::cout), args.timeOptions());
         exportCaseToVtk(c, cloud, options, std::cout);
         std::cout << "End\n";
         return 0;

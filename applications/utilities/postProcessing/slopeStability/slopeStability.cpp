@@ -227,7 +227,7 @@ int main(int argc, char** argv)
             double lastTime = 0;
             std::ostringstream rows;
             rows << std::setprecision(10);
-            for (const auto& t : c.times()) {
+            for (const auto& t : c.completeTimes(std::cout)) {
                 // Before the shaking D is the gravity stage's (pdFoam resets it when the shaking starts).
                 if (t.value < seismic.shakingStart) continue;
                 const auto D = readDisplacementField(c, t.name, cloud.size());

@@ -67,7 +67,7 @@ int main(int argc, char** argv)
         summary.setValue("initialHeight", initial.largestHeight);
         std::string plot = "plot " + gnuplotQuoted(dir / "initial.dat") + " using 1:2 with lines lw 2 dt 2 lc rgb 'black' title 'initial'";
         double finalFront = initial.front, finalHeight = initial.largestHeight, finalTime = 0;
-        for (const auto& t : selectTimes(c.times(), args.timeOptions())) {
+        for (const auto& t : selectTimes(c.completeTimes(std::cout), args.timeOptions())) {
             const auto D = readDisplacementField(c, t.name, cloud.size());
             if (!D) continue;
             std::vector<Vector3> x(cloud.size());
