@@ -54,37 +54,80 @@ std::vector<double> fieldComponent(const std::filesystem::path& file, const std:
     throw IOError(file.string(), "class '" + cls + "' is not a particle field");
 }
 
-void drawParticlePicture(const Case& c, const ParticleCloud& cloud, const TimeDirectory& time, const PictureOptions& o,
-                         std::ostream& log)
+namespace {
+
+struct PictureData {
+    std::vector<Vector3> points;
+    std::vector<double> values;
+    bool scalar = false;
+};
+
+PictureData pictureData(const Case& c, const ParticleCloud& cloud, const TimeDirectory& time, const PictureOptions& o)
 {
-    const auto timeDir = c.timePath(time.name);
-    const auto fieldFile = timeDir / o.field;
+    const auto fieldFile = c.timePath(time.name) / o.field;
     if (!std::filesystem::exists(fieldFile))
         throw IOError(fieldFile.string(), "no field '" + o.field + "' at time " + time.name);
-    const auto values = fieldComponent(fieldFile, o.component);
-    if (values.size() != cloud.size())
-        throw IOError(fieldFile.string(), "holds " + std::to_string(values.size()) + " values for " + std::to_string(cloud.size()) + " particles");
-
-    std::vector<Vector3> points = cloud.positions;
+    PictureData d;
+    d.values = fieldComponent(fieldFile, o.component);
+    if (d.values.size() != cloud.size())
+        throw IOError(fieldFile.string(), "holds " + std::to_string(d.values.size()) + " values for " + std::to_string(cloud.size()) + " particles");
+    d.points = cloud.positions;
     if (!o.referencePositions)
         if (const auto D = readDisplacementField(c, time.name, cloud.size()))
-            for (std::size_t i = 0; i < points.size(); ++i) points[i] += (*D)[i];
+            for (std::size_t i = 0; i < d.points.size(); ++i) d.points[i] += (*D)[i];
     const std::string type = fieldClass(fieldFile);
-    const bool scalar = type == "scalarField" || type == "labelField";
-    const std::string label = scalar ? o.field : o.field + "_" + o.component;
-    const auto dir = c.postProcessing("plotParticles");
-    const auto dat = dir / (label + "_" + time.name + ".dat");
-    writeFileAtomically(dat, [&](std::ostream& os) {
-        os << "# x y " << label << " at t = " << time.name << "\n" << std::setprecision(8);
-        for (std::size_t i = 0; i < points.size(); ++i) os << points[i].x() << ' ' << points[i].y() << ' ' << values[i] << '\n';
-    });
+    d.scalar = type == "scalarField" || type == "labelField";
+    return d;
+}
 
-    // Point size: about one lattice spacing on the picture, so the body looks solid.
+std::pair<Vector3, Vector3> extent(const ParticleCloud& cloud, const std::vector<Vector3>& points)
+{
     auto [lo, hi] = cloud.boundingBox();
     for (const auto& p : points) {
         lo = lo.cwiseMin(p);
         hi = hi.cwiseMax(p);
     }
+    return {lo, hi};
+}
+
+} // namespace
+
+PictureOptions commonPictureFrame(const Case& c, const ParticleCloud& cloud, const std::vector<TimeDirectory>& times,
+                                  PictureOptions options)
+{
+    std::optional<std::pair<Vector3, Vector3>> frame;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (const auto& t : times) {
+        const PictureData d = pictureData(c, cloud, t, options);
+        const auto e = extent(cloud, d.points);
+        frame = frame ? std::make_pair(frame->first.cwiseMin(e.first), frame->second.cwiseMax(e.second)) : e;
+        for (double v : d.values) {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+    }
+    if (frame) options.frame = frame;
+    if (!options.range && hi >= lo) options.range = std::make_pair(lo, hi > lo ? hi : lo + std::max(1e-12, std::abs(lo) * 1e-6));
+    return options;
+}
+
+void drawParticlePicture(const Case& c, const ParticleCloud& cloud, const TimeDirectory& time, const PictureOptions& o,
+                         std::ostream& log)
+{
+    const PictureData d = pictureData(c, cloud, time, o);
+    const auto& points = d.points;
+    const auto& values = d.values;
+    const std::string label = d.scalar ? o.field : o.field + "_" + o.component;
+    const std::string labelAndUnit = labelWithUnit(o.field, d.scalar ? "" : o.component);
+    const auto dir = c.postProcessing("plotParticles");
+    const auto dat = dir / (label + "_" + time.name + ".dat");
+    writeFileAtomically(dat, [&](std::ostream& os) {
+        os << "# x [m]  y [m]  " << labelAndUnit << " at t = " << time.name << " s\n" << std::setprecision(8);
+        for (std::size_t i = 0; i < points.size(); ++i) os << points[i].x() << ' ' << points[i].y() << ' ' << values[i] << '\n';
+    });
+
+    // Point size: about one lattice spacing on the picture, so the body looks solid.
+    const auto [lo, hi] = o.frame ? *o.frame : extent(cloud, points);
     const double width = std::max(hi.x() - lo.x(), 1e-12), height = std::max(hi.y() - lo.y(), 1e-12);
     const int pixelsX = 1200;
     const int pixelsY = std::clamp(static_cast<int>(pixelsX * height / width) + 160, 300, 1200);
@@ -93,7 +136,7 @@ void drawParticlePicture(const Case& c, const ParticleCloud& cloud, const TimeDi
     plot << std::setprecision(6) << "set title '" << label << " at t = " << time.name << " s' noenhanced\n"
          << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
          << "set palette defined (0 '#30123b', 0.25 '#4686fb', 0.5 '#1ae4b6', 0.75 '#faba39', 1 '#7a0403')\n"
-         << "set cblabel '" << label << "' noenhanced\n";
+         << "set cblabel '" << labelAndUnit << "' noenhanced\n";
     if (o.range) plot << "set cbrange [" << o.range->first << ":" << o.range->second << "]\n";
     plot << "set xrange [" << lo.x() - cloud.dx << ":" << hi.x() + cloud.dx << "]\n"
          << "set yrange [" << lo.y() - cloud.dx << ":" << hi.y() + cloud.dx << "]\n"

@@ -15,7 +15,15 @@ struct PictureOptions {
     bool referencePositions = false;
     std::filesystem::path overlay;    // optional (x y) lines drawn on top
     std::optional<std::pair<double, double>> range;
+    // The region drawn (lower and upper corner; default: the particles' extent at that time).
+    std::optional<std::pair<Vector3, Vector3>> frame;
 };
+
+/// For pictures of several times that compare: the region that holds the particles at every one
+/// of `times` and, unless `options` fixes it, the colour range of all their values; written into
+/// the options returned.
+PictureOptions commonPictureFrame(const Case& c, const ParticleCloud& cloud, const std::vector<TimeDirectory>& times,
+                                  PictureOptions options);
 
 /// "MIN:MAX" -> (MIN, MAX); an Error says what is wrong.
 std::pair<double, double> parseColourRange(const std::string& spec);
@@ -23,7 +31,8 @@ std::pair<double, double> parseColourRange(const std::string& spec);
 /// The value of `component` of a field file's entries, one per particle.
 std::vector<double> fieldComponent(const std::filesystem::path& file, const std::string& component);
 
-/// Write postProcessing/plotParticles/<field>[_<component>]_<time>.{dat,gp,png}.
+/// Write postProcessing/plotParticles/<field>[_<component>]_<time>.{dat,gp,png}; the colour bar
+/// names the field's unit (core/FieldUnits).
 void drawParticlePicture(const Case& c, const ParticleCloud& cloud, const TimeDirectory& time, const PictureOptions& options,
                          std::ostream& log);
 

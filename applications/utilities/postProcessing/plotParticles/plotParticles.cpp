@@ -15,12 +15,13 @@ int main(int argc, char** argv)
     return runApplication("plotParticles", [&] {
         ArgumentParser args("plotParticles",
                             "Draw the particles at their current positions (reference + D), coloured by a field, as PNG\n"
-                            "pictures postProcessing/plotParticles/<field>_<time>.png (gnuplot).");
+                            "pictures postProcessing/plotParticles/<field>_<time>.png (gnuplot); several times share one\n"
+                            "frame and colour range.");
         args.addTimeOptions();
         args.addOption("field", "NAME", "the field to colour by (default: D)");
         args.addOption("component", "C", "x, y, z or magnitude for vectors; xx, xy, yy, ... for tensors (default: x)");
         args.addOption("overlay", "FILE", "a file of (x y) lines to draw on top, e.g. the critical circle of slopeStability");
-        args.addOption("range", "MIN:MAX", "fix the colour range (default: the field's range at each time)");
+        args.addOption("range", "MIN:MAX", "fix the colour range (default: the field's range over the times drawn)");
         args.addBoolOption("reference", "draw the particles at their reference positions");
         args.parse(argc, argv);
         args.printBanner(std::cout);
@@ -34,8 +35,14 @@ int main(int argc, char** argv)
         if (args.found("overlay")) options.overlay = args.option("overlay");
         if (args.found("range")) options.range = parseColourRange(args.option("range"));
 
-        auto times = selectTimes(c.times(), args.timeOptions());
+        auto times = selectTimes(c.completeTimes(std::cout), args.timeOptions());
         if (times.empty()) throw Error("plotParticles: no time directory selected in " + c.root().string());
+        // Several times: one region and one colour range for all, so that the pictures compare.
+        if (times.size() > 1) {
+            options = commonPictureFrame(c, cloud, times, options);
+            std::cout << "One frame and colour range [" << options.range->first << ", " << options.range->second
+                      << "] for the " << times.size() << " times\n";
+        }
         for (const auto& t : times) drawParticlePicture(c, cloud, t, options, std::cout);
         std::cout << "End\n";
         return 0;
