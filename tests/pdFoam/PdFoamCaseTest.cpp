@@ -108,7 +108,8 @@ TEST(PdFoam, PurgedAndResumedRunIsBitIdentical)
     };
     using Names = std::vector<std::string>;
     using Files = std::set<std::string>;
-    const Files all{"D", "U", "sigma", "damage", "failed", "restart"}; // (failed: particleFailure is on by default)
+    // (failed: particleFailure is on by default; uniform/time: the marker of a complete write time)
+    const Files all{"D", "U", "sigma", "damage", "failed", "restart", "uniform"};
     test::TemporaryDirectory straight, resumed;
     writeCase(straight, "0.4", disk);
     ASSERT_EQ(runPdFoam(straight.path(), "log.pdFoam"), 0) << log(straight.path(), "log.pdFoam");
@@ -118,22 +119,22 @@ TEST(PdFoam, PurgedAndResumedRunIsBitIdentical)
               std::string::npos)
         << log(straight.path(), "log.pdFoam");
     EXPECT_EQ(timeNames(straight.path()), (Names{"0.3", "0.4"})) << log(straight.path(), "log.pdFoam");
-    EXPECT_EQ(files(straight.path() / "0.3"), (Files{"D", "U"}));
+    EXPECT_EQ(files(straight.path() / "0.3"), (Files{"D", "U", "uniform"}));
     EXPECT_EQ(files(straight.path() / "0.4"), all);
 
     writeCase(resumed, "0.3", disk);
     ASSERT_EQ(runPdFoam(resumed.path(), "log.first"), 0) << log(resumed.path(), "log.first");
     EXPECT_EQ(timeNames(resumed.path()), (Names{"0.2", "0.3"})) << log(resumed.path(), "log.first");
-    EXPECT_EQ(files(resumed.path() / "0.2"), (Files{"D", "U"}));
+    EXPECT_EQ(files(resumed.path() / "0.2"), (Files{"D", "U", "uniform"}));
     EXPECT_EQ(files(resumed.path() / "0.3"), all);
     writeCase(resumed, "0.4", disk);
     ASSERT_EQ(runPdFoam(resumed.path(), "log.second"), 0) << log(resumed.path(), "log.second");
     EXPECT_NE(log(resumed.path(), "log.second").find("Resuming from"), std::string::npos);
     EXPECT_EQ(timeNames(resumed.path()), (Names{"0.2", "0.3", "0.4"})) << log(resumed.path(), "log.second");
-    EXPECT_EQ(files(resumed.path() / "0.3"), (Files{"D", "U", "sigma", "damage", "failed"}));
+    EXPECT_EQ(files(resumed.path() / "0.3"), (Files{"D", "U", "sigma", "damage", "failed", "uniform"}));
     EXPECT_EQ(files(resumed.path() / "0.4"), all);
     for (const char* f : {"D", "U", "sigma", "damage", "restart/x", "restart/v", "restart/a", "restart/bondStress",
-                          "restart/bondInternal", "restart/bondIntact", "restart/counters", "restart/restartProperties"}) {
+                          "restart/bondInternal", "restart/bondIntact", "restart/counters", "restart/restartProperties", "uniform/time"}) {
         const auto a = straight.path() / "0.4" / f, b = resumed.path() / "0.4" / f;
         EXPECT_EQ(readFileToString(a), readFileToString(b)) << f << " differs between the straight and the resumed run";
     }
