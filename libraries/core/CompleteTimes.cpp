@@ -28,6 +28,17 @@ void writeTimeMarker(const fs::path& timeDir, double value, const std::string& n
     writeDictionaryFile(timeMarkerPath(timeDir), d, {"dictionary", "time", name + "/uniform"});
 }
 
+bool holdsOnlyItsMarker(const fs::path& timeDir)
+{
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(timeDir, ec)) {
+        if (e.path().filename() != "uniform") return false;
+        for (const auto& f : fs::directory_iterator(e.path(), ec))
+            if (f.path().filename() != "time") return false;
+    }
+    return !ec;
+}
+
 namespace {
 
 /// Why a directory written before the marker existed is partial ("" when it is not).

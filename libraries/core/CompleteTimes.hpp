@@ -31,6 +31,10 @@ void removeTimeMarker(const std::filesystem::path& timeDir);
 /// Write it (atomically), after every other file of the write time.
 void writeTimeMarker(const std::filesystem::path& timeDir, double value, const std::string& name);
 
+/// Whether the time directory holds nothing but its marker (a write time of a restart alone,
+/// once that restart is purged).
+bool holdsOnlyItsMarker(const std::filesystem::path& timeDir);
+
 /// The complete time directories of `caseDir` (see above), sorted by time; one line to `notes`
 /// for each directory skipped.
 std::vector<TimeDirectory> completeTimeDirectories(const std::filesystem::path& caseDir, std::ostream& notes);

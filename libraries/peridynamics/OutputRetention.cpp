@@ -1,5 +1,7 @@
 #include "peridynamics/OutputRetention.hpp"
 
+#include "core/CompleteTimes.hpp"
+
 #include <algorithm>
 #include <system_error>
 
@@ -36,9 +38,8 @@ void OutputRetention::published(const std::string& timeName, bool restart, std::
         restarts_.pop_front();
         const std::string why = "purgeRestart " + std::to_string(purgeRestart_);
         remove(case_.timePath(old) / "restart", why, log);
-        // A time that held the restart only (writeFields ()) goes with it.
-        std::error_code ec;
-        if (old != "0" && std::filesystem::is_empty(case_.timePath(old), ec) && !ec) {
+        // A time that held the restart only (writeFields ()) goes with it (and with its marker).
+        if (old != "0" && holdsOnlyItsMarker(case_.timePath(old))) {
             remove(case_.timePath(old), why, log);
             times_.erase(std::remove(times_.begin(), times_.end(), old), times_.end());
         }
