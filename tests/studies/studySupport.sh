@@ -74,8 +74,9 @@ sameResults()
         _m=$(basename "$_m")
         [ -f "$1/cases/$_m/postProcessing/study/memberSummary" ] || fail "$1: member $_m did not finish"
         _last=$(ls "$1/cases/$_m" | grep -E '^[0-9.eE+-]+$' | sort -g | tail -n 1)
-        for _f in "$1/cases/$_m/$_last"/* "$1/cases/$_m/postProcessing/runout/runout.dat" \
+        for _f in "$1/cases/$_m/$_last"/* "$1/cases/$_m/$_last/uniform/time" "$1/cases/$_m/postProcessing/runout/runout.dat" \
                   "$1/cases/$_m/postProcessing/runout/runoutSummary"; do
+            [ -d "$_f" ] && continue # (uniform/: its time, the marker of a complete write time, is compared)
             _g=$2/cases/$_m/${_f#"$1/cases/$_m/"}
             cmp -s "$_f" "$_g" || fail "$_f and $_g differ"
         done
