@@ -1,5 +1,7 @@
 #include "core/TimeDirectories.hpp"
 
+#include "core/CompleteTimes.hpp"
+
 #include "core/Dictionary.hpp"
 #include "core/FoamFile.hpp"
 #include "core/Token.hpp"
@@ -134,9 +136,9 @@ std::optional<double> caseShakingStartTime(const std::filesystem::path& caseDir)
     return timeInfoEntry(caseDir, "shakingStartTime");
 }
 
-std::vector<TimeDirectory> selectCaseTimes(const std::filesystem::path& caseDir, TimeSelectOptions options)
+std::vector<TimeDirectory> selectCaseTimes(const std::filesystem::path& caseDir, TimeSelectOptions options, std::ostream* notes)
 {
-    const auto all = listTimeDirectories(caseDir);
+    const auto all = notes ? completeTimeDirectories(caseDir, *notes) : listTimeDirectories(caseDir);
     const double dt = caseTimeStep(caseDir);
     if (options.tolerance <= 0 && dt > 0) options.tolerance = 0.5 * dt;
     auto chosen = selectTimes(all, options);

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -62,7 +63,10 @@ std::optional<double> caseShakingStartTime(const std::filesystem::path& caseDir)
 
 /// The time directories of caseDir that `options` select, -time with a tolerance of half the
 /// case's time step (1e-6 relative when it is unknown). A -time or -latestTime that selects
-/// nothing is an Error listing the times there are (so that nothing is written from it).
-std::vector<TimeDirectory> selectCaseTimes(const std::filesystem::path& caseDir, TimeSelectOptions options);
+/// nothing is an Error listing the times there are (so that nothing is written from it). With
+/// `notes` (the readers of fields) only complete time directories count (core/CompleteTimes), and
+/// each one skipped is noted there; without, every numeric folder (pdListTimes).
+std::vector<TimeDirectory> selectCaseTimes(const std::filesystem::path& caseDir, TimeSelectOptions options,
+                                           std::ostream* notes = nullptr);
 
 } // namespace periSlide

@@ -27,7 +27,7 @@ int main(int argc, char** argv)
 
         VtkExportOptions options;
         options.referencePositions = args.found("reference");
-        options.times = selectCaseTimes(c.root(), args.timeOptions());
+        options.times = selectCaseTimes(c.root(), args.timeOptions(), &std::cout);
         exportCaseToVtk(c, cloud, options, std::cout);
         std::cout << "End\n";
         return 0;

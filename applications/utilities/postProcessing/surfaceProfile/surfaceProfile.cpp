@@ -58,7 +58,7 @@ int main(int argc, char** argv)
         std::cout << "Bins of " << s.binWidth << " m along x, heights above " << s.groundLevel
                   << " m; the front is the far edge of the last bin with at least " << s.minimumCount << " particles\n\n";
 
-        const auto times = selectCaseTimes(c.root(), args.timeOptions()); // (before anything is written)
+        const auto times = selectCaseTimes(c.root(), args.timeOptions(), &std::cout); // (before anything is written)
         const auto dir = c.postProcessing("surfaceProfile");
         const SurfaceProfile initial = surfaceProfile(cloud.positions, s);
         writeProfile(dir / "initial.dat", "0 (reference)", initial);
