@@ -61,6 +61,16 @@ std::optional<PointDataArray> readParticleField(const std::filesystem::path& fil
     return a;
 }
 
+/// D and U of a frame at rest (zero), where the frame has none of its own.
+void addZeroMotion(std::vector<PointDataArray>& arrays, std::vector<std::string>& names, std::size_t nParticles)
+{
+    for (const char* zero : {"D", "U"})
+        if (std::none_of(arrays.begin(), arrays.end(), [&](const PointDataArray& a) { return a.name == zero; })) {
+            arrays.push_back({zero, std::vector<Vector3>(nParticles, Vector3::Zero()), unitOf(zero, std::nullopt)});
+            names.push_back(std::string(zero) + "(zero)");
+        }
+}
+
 } // namespace
 
 void exportCaseToVtk(const Case& c, const ParticleCloud& cloud, const VtkExportOptions& options, std::ostream& log)
@@ -104,12 +114,7 @@ void exportCaseToVtk(const Case& c, const ParticleCloud& cloud, const VtkExportO
         // At t = 0 the particles are at rest in the reference configuration: D and U are zero.
         // Written there (0/ holds the inputs only), so that ParaView's reader, which lists the
         // arrays of the first frame, offers them from the start.
-        if (t.value == 0.0)
-            for (const char* zero : {"D", "U"})
-                if (std::none_of(arrays.begin(), arrays.end(), [&](const PointDataArray& a) { return a.name == zero; })) {
-                    arrays.push_back({zero, std::vector<Vector3>(cloud.size(), Vector3::Zero()), unitOf(zero, std::nullopt)});
-                    names.push_back(std::string(zero) + "(zero)");
-                }
+        if (t.value == 0.0) addZeroMotion(arrays, names, cloud.size());
 
         std::vector<Vector3> points = cloud.positions;
         bool moved = false;
@@ -131,8 +136,17 @@ void exportCaseToVtk(const Case& c, const ParticleCloud& cloud, const VtkExportO
         if (names.empty()) log << " none";
         log << ")\n";
     }
-    // With no time directory yet, the series holds the reference configuration alone.
-    if (series.empty()) series.push_back({0.0, referenceFile});
+    // With no time directory yet, the series holds the reference configuration alone, at rest (D
+    // and U zero, as at t = 0), so that the arrays a run will write are listed from the start.
+    if (series.empty()) {
+        std::vector<PointDataArray> arrays = reference;
+        std::vector<std::string> names;
+        addZeroMotion(arrays, names, cloud.size());
+        const std::string file = name + "_0.vtu";
+        writeVtu(vtkDir / file, cloud.positions, arrays, fieldData);
+        series.push_back({0.0, file});
+        log << "No time directory: wrote " << (vtkDir / file).string() << " (reference positions at rest; fields: D U zero)\n";
+    }
     writePvd(vtkDir / (name + ".pvd"), series);
     log << "Wrote " << (vtkDir / (name + ".pvd")).string() << " (" << series.size() << " time"
         << (series.size() == 1 ? "" : "s") << "): open it in ParaView\n";

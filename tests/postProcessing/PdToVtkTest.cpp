@@ -214,6 +214,35 @@ TEST_P(PdToVtk, TimeZeroCarriesZeroDisplacementAndVelocity)
     EXPECT_EQ(p[1], ex.cloud.positions[5][1]);
 }
 
+// A case with particles and no time directory at all (before its first run): the series' one frame
+// is the reference configuration at rest, with D and U zero, so that ParaView lists them.
+TEST(PdToVtkNoTimes, TheReferenceOnlySeriesCarriesZeroDisplacementAndVelocity)
+{
+    test::TemporaryDirectory dir;
+    const auto root = dir.path() / "fresh";
+    dir.write("fresh/system/controlDict", "writeFormat ascii;");
+    auto d = Dictionary::parse("dx 1; regions { s { type polygon; vertices ((0 0) (3 0) (3 1) (0 1)); } }", "blockParticlesDict");
+    const ParticleCloud cloud = generateParticles(d);
+    Case c(root);
+    writeParticleCloud(c, cloud);
+    VtkExportOptions options; // no times
+    std::ostringstream log;
+    exportCaseToVtk(c, cloud, options, log);
+    std::ifstream pvd(root / "VTK" / "fresh.pvd");
+    const std::string collection((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+    EXPECT_NE(collection.find("file=\"fresh_0.vtu\""), std::string::npos) << collection;
+    auto grid = readVtu(root / "VTK" / "fresh_0.vtu");
+    ASSERT_EQ(grid->GetNumberOfPoints(), static_cast<vtkIdType>(cloud.size())) << log.str();
+    for (const char* name : {"D", "U"}) {
+        auto* a = grid->GetPointData()->GetArray(name);
+        ASSERT_NE(a, nullptr) << name << "\n" << log.str();
+        for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+            for (int k = 0; k < 3; ++k) ASSERT_EQ(a->GetComponent(i, k), 0.0) << name << " " << i;
+    }
+    EXPECT_EQ(std::string(grid->GetPointData()->GetArray("D")->GetInformation()->Get(vtkDataArray::UNITS_LABEL())), "m");
+    EXPECT_NE(grid->GetPointData()->GetArray("volume"), nullptr) << "the reference arrays are there too";
+}
+
 // A field file written before PeriSlide wrote dimensions (no `dimensions` in its header) still
 // becomes an array, with the unit its name has.
 TEST(PdToVtkOldFiles, FieldWithoutDimensionsKeepsItsNamesUnit)
