@@ -1,10 +1,13 @@
 #pragma once
-// Shared by the restart, thread-count and write-control tests: the shaken slope and the two-stage
-// run they interrupt and resume, and the bit-for-bit comparison of two solver states.
+// Shared by the restart, thread-count, write-control and time-control tests: the shaken slope and
+// the two-stage run they interrupt and resume, the bit-for-bit comparison of two solver states, and
+// a case folder for the solver's output with the names of its time directories.
 
 #include "Lattice.hpp"
+#include "TemporaryDirectory.hpp"
 
 #include "constitutive/LinearElastic.hpp"
+#include "core/Case.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
 
 #include <gtest/gtest.h>
@@ -61,6 +64,21 @@ inline void expectSameBits(const SolverState<2>& a, const SolverState<2>& b)
     }
     EXPECT_EQ(a.bonds.stress, b.bonds.stress);
     EXPECT_EQ(a.bonds.internal, b.bonds.internal);
+}
+
+/// A case folder for the solver's output (timePrecision 6: names as 0.02, 0.1).
+struct OutputCase {
+    TemporaryDirectory dir;
+    Case c;
+    OutputCase() : c((dir.write("system/controlDict", "writeFormat ascii;\nwritePrecision 6;\ntimePrecision 6;\n"), dir.path())) {}
+};
+
+/// The names of the case's time directories, in time order.
+inline std::vector<std::string> timeNames(const Case& c)
+{
+    std::vector<std::string> names;
+    for (const auto& t : c.times()) names.push_back(t.name);
+    return names;
 }
 
 } // namespace periSlide::test

@@ -21,19 +21,8 @@ using namespace periSlide;
 
 namespace {
 
-// A case folder for the solver's output (timePrecision 6).
-struct OutputCase {
-    test::TemporaryDirectory dir;
-    Case c;
-    OutputCase() : c((dir.write("system/controlDict", "writeFormat ascii;\nwritePrecision 6;\ntimePrecision 6;\n"), dir.path())) {}
-};
-
-std::vector<std::string> timeNames(const Case& c)
-{
-    std::vector<std::string> names;
-    for (const auto& t : c.times()) names.push_back(t.name);
-    return names;
-}
+using test::OutputCase;
+using test::timeNames;
 
 // The geostatic (0.1 s) then shaking run, written every `interval` seconds, at the step
 // adjustedDeltaT makes of `wanted`.

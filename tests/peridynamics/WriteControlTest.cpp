@@ -29,19 +29,8 @@ SolverSettings everyTenSteps(int steps)
     return settings;
 }
 
-// A case folder for the solver's output (timePrecision 6: names as 0.02, 0.1).
-struct OutputCase {
-    test::TemporaryDirectory dir;
-    Case c;
-    OutputCase() : c((dir.write("system/controlDict", "writeFormat ascii;\nwritePrecision 6;\ntimePrecision 6;\n"), dir.path())) {}
-};
-
-std::vector<std::string> timeNames(const Case& c)
-{
-    std::vector<std::string> names;
-    for (const auto& t : c.times()) names.push_back(t.name);
-    return names;
-}
+using test::OutputCase;
+using test::timeNames;
 
 // The time directories with a complete restart (its restartProperties), and those with a restart/ at all.
 std::vector<std::string> restartTimes(const Case& c)

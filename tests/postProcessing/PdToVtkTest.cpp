@@ -71,6 +71,19 @@ struct ExportedCase {
     std::string logText;
 };
 
+/// A rectangular cloud of lx x ly metres at dx = 1 written to <dir>/<name>, ascii: the case of the
+/// tests that make their own time directories.
+ParticleCloud writeSmallCase(test::TemporaryDirectory& dir, const std::string& name, double lx, double ly)
+{
+    dir.write(name + "/system/controlDict", "writeFormat ascii;");
+    std::ostringstream vertices;
+    vertices << "((0 0) (" << lx << " 0) (" << lx << ' ' << ly << ") (0 " << ly << "))";
+    auto d = Dictionary::parse("dx 1; regions { s { type polygon; vertices " + vertices.str() + "; } }", "blockParticlesDict");
+    ParticleCloud cloud = generateParticles(d);
+    writeParticleCloud(Case(dir.path() / name), cloud);
+    return cloud;
+}
+
 vtkSmartPointer<vtkUnstructuredGrid> readVtu(const std::filesystem::path& p)
 {
     vtkNew<vtkXMLUnstructuredGridReader> reader;
@@ -220,11 +233,8 @@ TEST(PdToVtkNoTimes, TheReferenceOnlySeriesCarriesZeroDisplacementAndVelocity)
 {
     test::TemporaryDirectory dir;
     const auto root = dir.path() / "fresh";
-    dir.write("fresh/system/controlDict", "writeFormat ascii;");
-    auto d = Dictionary::parse("dx 1; regions { s { type polygon; vertices ((0 0) (3 0) (3 1) (0 1)); } }", "blockParticlesDict");
-    const ParticleCloud cloud = generateParticles(d);
-    Case c(root);
-    writeParticleCloud(c, cloud);
+    const ParticleCloud cloud = writeSmallCase(dir, "fresh", 3, 1);
+    const Case c(root);
     VtkExportOptions options; // no times
     std::ostringstream log;
     exportCaseToVtk(c, cloud, options, log);
@@ -249,11 +259,8 @@ TEST(PdToVtkOldFiles, FieldWithoutDimensionsKeepsItsNamesUnit)
 {
     test::TemporaryDirectory dir;
     const auto root = dir.path() / "old";
-    dir.write("old/system/controlDict", "writeFormat ascii;");
-    auto d = Dictionary::parse("dx 1; regions { s { type polygon; vertices ((0 0) (2 0) (2 1) (0 1)); } }", "blockParticlesDict");
-    const ParticleCloud cloud = generateParticles(d);
-    Case c(root);
-    writeParticleCloud(c, cloud);
+    const ParticleCloud cloud = writeSmallCase(dir, "old", 2, 1);
+    const Case c(root);
     std::string text = "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class vectorField;\n    object D;\n}\n" +
                        std::to_string(cloud.size()) + "\n(\n";
     for (std::size_t i = 0; i < cloud.size(); ++i) text += "(0.5 0 0)\n";

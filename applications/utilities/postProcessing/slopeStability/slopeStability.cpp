@@ -72,7 +72,7 @@ void writeArc(const std::filesystem::path& file, const SlipCircle& c, const Bish
 void writeSlipBand(const Case& c, const CriticalCircle& critical, const std::filesystem::path& dir, Dictionary& summary)
 {
     const ParticleCloud cloud = readParticleCloud(c);
-    const auto times = c.times();
+    const auto times = c.completeTimes(std::cout); // a time left incomplete by a killed run is skipped
     auto t = times.rbegin();
     while (t != times.rend() && !std::filesystem::exists(c.timePath(t->name) / "equivalentPlasticStrain")) ++t;
     if (t == times.rend()) throw Error("-slipBand: no time directory holds equivalentPlasticStrain (run pdFoam with DruckerPrager first)");
