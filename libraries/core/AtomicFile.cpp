@@ -1,6 +1,5 @@
 #include "core/AtomicFile.hpp"
 
-#include "core/DeferredPublication.hpp"
 #include "core/Error.hpp"
 
 #include <atomic>
@@ -26,7 +25,7 @@ void writeFileAtomically(const std::filesystem::path& path, const std::function<
     }
     // Same folder, so that the rename cannot cross file systems; pid in the name, so that two
     // processes writing the same case never share a temporary file.
-    // A count as well, so that two writes of one file before a DeferredPublication publishes them
+    // A count as well, so that two writes of one file before a DeferredFiles publishes them
     // do not share one either.
     static std::atomic<std::uint64_t> writes{0};
     fs::path tmp = (dir.empty() ? fs::path(".") : dir) /
@@ -44,7 +43,7 @@ void writeFileAtomically(const std::filesystem::path& path, const std::function<
         fs::remove(tmp, ignored);
         throw;
     }
-    if (DeferredPublication* later = DeferredPublication::current()) {
+    if (DeferredFiles* later = deferredFilesOnThisThread()) {
         try {
             later->add(tmp, path);
         } catch (...) {
@@ -55,6 +54,12 @@ void writeFileAtomically(const std::filesystem::path& path, const std::function<
         return;
     }
     publishTemporaryFile(tmp, path);
+}
+
+DeferredFiles*& deferredFilesOnThisThread()
+{
+    thread_local DeferredFiles* installed = nullptr;
+    return installed;
 }
 
 void publishTemporaryFile(const std::filesystem::path& temporary, const std::filesystem::path& path)

@@ -8,14 +8,11 @@
 
 namespace periSlide {
 
-namespace {
-thread_local DeferredPublication* openOnThisThread = nullptr;
-}
-
 DeferredPublication::DeferredPublication()
 {
-    if (openOnThisThread) throw Error("DeferredPublication: one is already open on this thread");
-    openOnThisThread = this;
+    DeferredFiles*& installed = deferredFilesOnThisThread();
+    if (installed) throw Error("DeferredPublication: one is already open on this thread");
+    installed = this;
 }
 
 DeferredPublication::~DeferredPublication()
@@ -31,7 +28,10 @@ DeferredPublication::~DeferredPublication()
     }
 }
 
-DeferredPublication* DeferredPublication::current() { return openOnThisThread; }
+DeferredPublication* DeferredPublication::current()
+{
+    return dynamic_cast<DeferredPublication*>(deferredFilesOnThisThread());
+}
 
 void DeferredPublication::add(std::filesystem::path temporary, std::filesystem::path path)
 {
@@ -40,12 +40,12 @@ void DeferredPublication::add(std::filesystem::path temporary, std::filesystem::
     files_.emplace_back(std::move(temporary), std::move(path));
 }
 
-DeferredPublication::Joined::Joined(DeferredPublication* publication) : previous_(openOnThisThread)
+DeferredPublication::Joined::Joined(DeferredPublication* publication) : previous_(deferredFilesOnThisThread())
 {
-    if (publication) openOnThisThread = publication;
+    if (publication) deferredFilesOnThisThread() = publication;
 }
 
-DeferredPublication::Joined::~Joined() { openOnThisThread = previous_; }
+DeferredPublication::Joined::~Joined() { deferredFilesOnThisThread() = previous_; }
 
 void DeferredPublication::publishInBackground()
 {
@@ -54,7 +54,7 @@ void DeferredPublication::publishInBackground()
         if (!open_) return;
         open_ = false;
     }
-    if (openOnThisThread == this) openOnThisThread = nullptr;
+    if (deferredFilesOnThisThread() == this) deferredFilesOnThisThread() = nullptr;
     auto publishAll = [this] {
         // In the order written, each synced before its rename; after a failure the rest are not
         // published (their temporary copies removed), as a synchronous write would have stopped there.

@@ -10,6 +10,8 @@
 // restart/restartProperties last, and resumes only from a restart/ that has it: a restart is read
 // complete and on disk, or not at all.
 
+#include "core/AtomicFile.hpp"
+
 #include <exception>
 #include <filesystem>
 #include <mutex>
@@ -19,7 +21,7 @@
 
 namespace periSlide {
 
-class DeferredPublication {
+class DeferredPublication final : public DeferredFiles {
 public:
     /// Opens it on this thread (at most one at a time on a thread: an Error otherwise).
     DeferredPublication();
@@ -38,7 +40,7 @@ public:
     static DeferredPublication* current();
     /// For writeFileAtomically: the complete, closed temporary file `temporary` is to become `path`
     /// (from any thread that joined it).
-    void add(std::filesystem::path temporary, std::filesystem::path path);
+    void add(std::filesystem::path temporary, std::filesystem::path path) override;
 
     /// While it lives on a thread, the files written there join `publication` (when not null), as
     /// if written on the thread that opened it: for one write time's files written by several
@@ -51,7 +53,7 @@ public:
         Joined& operator=(const Joined&) = delete;
 
     private:
-        DeferredPublication* previous_;
+        DeferredFiles* previous_;
     };
 
 private:
