@@ -29,7 +29,7 @@
 // plane (K_xi singular) or that inverts (det F_xi <= 0) loses all its bonds.
 
 #include "constitutive/ConstitutiveModel.hpp"
-#include "core/AffinityScheduler.hpp"
+#include "parallel/AffinityScheduler.hpp"
 #include "particles/ParticleCloud.hpp"
 #include "peridynamics/Families.hpp"
 #include "peridynamics/CorrespondenceModelBase.hpp"

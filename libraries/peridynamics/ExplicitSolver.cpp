@@ -2,9 +2,9 @@
 
 #include "core/AtomicFile.hpp"
 #include "core/CompleteTimes.hpp"
-#include "core/ConcurrentJobs.hpp"
-#include "core/DeferredPublication.hpp"
 #include "core/FoamFile.hpp"
+#include "parallel/ConcurrentJobs.hpp"
+#include "parallel/DeferredPublication.hpp"
 #include "peridynamics/OutputRetention.hpp"
 
 #include <omp.h>

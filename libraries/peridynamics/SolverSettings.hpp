@@ -43,7 +43,7 @@
 // every field with writeAllFieldsAtEnd; a restart/ (the binary solver state, 6.5 of the tutorial's 6.8 MB a write time) is added every
 // restartInterval (so at every k-th write time, k = restartInterval / writeInterval) and always at
 // the run's last time, so that a longer endTime resumes from it. Once a write time is completely on
-// disk (core/DeferredPublication: at the next write time, or at the end), the solver removes
+// disk (parallel/DeferredPublication: at the next write time, or at the end), the solver removes
 //   - the restart/ folders beyond the newest purgeRestart restarts (purgeRestart 0 keeps all);
 //   - the time directories beyond the newest purgeWrite write times (OpenFOAM's purgeWrite; 0
 //     keeps all), except a time directory that holds a restart purgeRestart keeps (the newest

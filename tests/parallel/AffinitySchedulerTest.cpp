@@ -2,8 +2,8 @@
 // contiguous range (the equal split, then the last round's takings), then stealing from the back of
 // the fullest range.
 
-#include "core/AffinityScheduler.hpp"
 #include "core/Error.hpp"
+#include "parallel/AffinityScheduler.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/DeferredPublication.hpp"
+#include "parallel/DeferredPublication.hpp"
 
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"

@@ -1,6 +1,6 @@
-#include "core/ConcurrentJobs.hpp"
+#include "parallel/ConcurrentJobs.hpp"
 
-#include "core/DeferredPublication.hpp"
+#include "parallel/DeferredPublication.hpp"
 
 #include <cstdint>
 #include <exception>

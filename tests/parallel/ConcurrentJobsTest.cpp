@@ -3,9 +3,9 @@
 // does not stop the others, and the first failed job's error (in the given order) comes out.
 
 #include "core/AtomicFile.hpp"
-#include "core/ConcurrentJobs.hpp"
-#include "core/DeferredPublication.hpp"
 #include "core/Error.hpp"
+#include "parallel/ConcurrentJobs.hpp"
+#include "parallel/DeferredPublication.hpp"
 
 #include "TemporaryDirectory.hpp"
 

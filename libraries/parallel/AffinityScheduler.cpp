@@ -1,4 +1,4 @@
-#include "core/AffinityScheduler.hpp"
+#include "parallel/AffinityScheduler.hpp"
 
 #include "core/Error.hpp"
 

@@ -2,8 +2,8 @@
 // order written; a failure stops the rest and is reported by wait(), naming the file.
 
 #include "core/AtomicFile.hpp"
-#include "core/DeferredPublication.hpp"
 #include "core/Error.hpp"
+#include "parallel/DeferredPublication.hpp"
 
 #include "TemporaryDirectory.hpp"
 

@@ -1,0 +1,1 @@
+periSlide_add_library(parallel DEPENDS core OpenMP::OpenMP_CXX)

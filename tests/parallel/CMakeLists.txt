@@ -1,0 +1,1 @@
+periSlide_add_test_suite(parallel DEPENDS parallel core OpenMP::OpenMP_CXX)
