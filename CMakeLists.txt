@@ -82,6 +82,15 @@ function(periSlide_add_application name)
   install(TARGETS ${name} RUNTIME DESTINATION bin)
 endfunction()
 
+# The layering of doc/layering.md: each library, application and test suite includes only the
+# project libraries its CMakeLists.txt declares (also the ctest test `layering`, for edits made
+# after the configure step).
+execute_process(COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayering.cmake
+                RESULT_VARIABLE layeringResult OUTPUT_VARIABLE layeringOutput ERROR_VARIABLE layeringOutput)
+if(NOT layeringResult EQUAL 0)
+  message(FATAL_ERROR "${layeringOutput}")
+endif()
+
 add_subdirectory(libraries)
 add_subdirectory(applications)
 

@@ -1,4 +1,4 @@
-periSlide_add_test_suite(studies DEPENDS studies statistics core)
+periSlide_add_test_suite(studies DEPENDS studies groundMotion statistics core)
 
 # Whole studies of the seismic slope (members cut short in simulated time), run as users run them:
 # the same members give the same bits with 1 and 2 local workers and under MPI with 2 ranks; a
