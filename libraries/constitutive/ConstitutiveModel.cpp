@@ -3,6 +3,9 @@
 #include "constitutive/LinearElastic.hpp"
 #include "core/Registry.hpp"
 
+#include <iostream>
+#include <map>
+
 namespace periSlide {
 
 namespace {
@@ -43,9 +46,22 @@ void ConstitutiveModelRegistry::add(const std::string& name, Factory factory) { 
 
 std::vector<std::string> ConstitutiveModelRegistry::names() { return Models::names(); }
 
+std::string ConstitutiveModelRegistry::currentName(const std::string& name)
+{
+    // Old spelling -> name: cases written before the rename keep running.
+    static const std::map<std::string, std::string> renamed{{"DruckerPrager", "druckerPrager"}};
+    const auto it = renamed.find(name);
+    return it == renamed.end() ? name : it->second;
+}
+
 std::unique_ptr<ConstitutiveModel> ConstitutiveModelRegistry::New(const Dictionary& dict)
 {
-    const std::string name = dict.getWord("model", names());
+    const std::string written = dict.get<std::string>("model");
+    const std::string current = currentName(written);
+    if (current != written)
+        std::cerr << "warning: " << dict.valueLocation("model").str() << ": model '" << written << "' is the old spelling of '"
+                  << current << "' (read as '" << current << "'; write that, the old one may go)\n";
+    const std::string name = current != written ? current : dict.getWord("model", names());
     return Models::create(name, dict.valueLocation("model"), "material model", dict);
 }
 

@@ -118,8 +118,12 @@ public:
     static void add(const std::string& name, Factory factory);
     static std::vector<std::string> names();
     /// The model named by `model` in `dict`, built from `dict`; an unknown name is an InputError
-    /// listing the models there are.
+    /// listing the models there are. An old spelling of a name (see currentName) is still read,
+    /// with a warning on std::cerr.
     static std::unique_ptr<ConstitutiveModel> New(const Dictionary& dict);
+    /// The name as registered now for `name` written in an older spelling (`DruckerPrager` before
+    /// the names were made lowerCamelCase like the others, `druckerPrager`), else `name` itself.
+    static std::string currentName(const std::string& name);
 };
 
 struct ConstitutiveModelRegistration {

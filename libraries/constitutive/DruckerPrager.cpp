@@ -15,7 +15,7 @@
 namespace periSlide {
 
 namespace {
-const ConstitutiveModelRegistration registration("DruckerPrager",
+const ConstitutiveModelRegistration registration("druckerPrager",
                                                  [](const Dictionary& d) { return std::make_unique<DruckerPrager>(d); });
 
 constexpr double degree = std::numbers::pi / 180.0;

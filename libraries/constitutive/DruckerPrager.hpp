@@ -129,7 +129,7 @@
 // Angles are kept in degrees, as in constant/materialProperties.
 //
 // constant/materialProperties:
-//     model          DruckerPrager;
+//     model          druckerPrager;
 //     rho            2500;       // kg/m^3
 //     E              30e6;       // Pa
 //     nu             0.25;
@@ -192,7 +192,7 @@ public:
     /// Reads constant/materialProperties (keys above); bad values are InputErrors at the value.
     explicit DruckerPrager(const Dictionary& dict);
 
-    std::string type() const override { return "DruckerPrager"; }
+    std::string type() const override { return "druckerPrager"; }
     double density() const override { return par_.rho; }
     double bulkModulus() const override { return K_; }
     double shearModulus() const override { return mu_; }

@@ -627,7 +627,7 @@ template <int Dim> void ExplicitSolver<Dim>::readRestart(const std::filesystem::
     expect("nParticles", static_cast<std::int64_t>(model_.nParticles()));
     expect("nBonds", static_cast<std::int64_t>(model_.nBonds()));
     expect("nInternalVariables", state_.bonds.nInternal);
-    if (info.get<std::string>("model") != material_->type())
+    if (ConstitutiveModelRegistry::currentName(info.get<std::string>("model")) != material_->type())
         throw InputError(info.entry("model").where, "restart state was written with model " + info.get<std::string>("model"));
     if (!info.found("referenceFingerprint"))
         throw IOError((dir / "restartProperties").string(),

@@ -50,9 +50,9 @@ SoilStrength readSoilStrength(const fs::path& file)
 {
     const Dictionary d = readDictionaryFile(file);
     const std::string model = d.get<std::string>("model");
-    if (model != "DruckerPrager")
+    if (model != "druckerPrager" && model != "DruckerPrager") // the old spelling, as pdFoam still reads it
         throw InputError(d.valueLocation("model"), "the strength-reduction method needs a Drucker-Prager soil ('model "
-                                                   "DruckerPrager;'), got '" + model + "'");
+                                                   "druckerPrager;'), got '" + model + "'");
     const double inf = std::numeric_limits<double>::infinity();
     SoilStrength s;
     s.cohesion = checked(d, "cohesion", 0, inf, true, ">= 0 (Pa)");

@@ -26,14 +26,14 @@ TEST(Dictionary, ScalarsWordsStringsAndSwitches)
         deltaT      1.2e-3;
         steps       500;
         negative    -7;
-        model       DruckerPrager;
+        model       druckerPrager;
         title       "a quoted; string";
         on1 on; off1 off; yes1 yes; no1 no; t1 true; f1 false;
     )", "test");
     EXPECT_DOUBLE_EQ(d.get<double>("deltaT"), 1.2e-3);
     EXPECT_EQ(d.get<int>("steps"), 500);
     EXPECT_EQ(d.get<long>("negative"), -7);
-    EXPECT_EQ(d.get<std::string>("model"), "DruckerPrager");
+    EXPECT_EQ(d.get<std::string>("model"), "druckerPrager");
     EXPECT_EQ(d.get<std::string>("title"), "a quoted; string");
     EXPECT_TRUE(d.get<bool>("on1"));
     EXPECT_FALSE(d.get<bool>("off1"));

@@ -370,12 +370,31 @@ TEST(DruckerPrager, PerBondInitialStrengthOverridesTheUniformValue)
     EXPECT_EQ(elasticByName[DruckerPrager::cohesion], 3e4) << "also after an elastic step (for output)";
 }
 
+TEST(DruckerPrager, TheOldSpellingOfTheNameIsStillReadWithAWarning)
+{
+    // Cases written before the model names were made lowerCamelCase say `model DruckerPrager;`.
+    const std::string soil = " rho 2500; E 30e6; nu 0.25; cohesion 5e3; frictionAngle 15; dilationAngle 0; beta -1;";
+    testing::internal::CaptureStderr();
+    const auto old = ConstitutiveModelRegistry::New(Dictionary::parse("model DruckerPrager;" + soil, "materialProperties"));
+    const std::string warning = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(old->type(), "druckerPrager");
+    EXPECT_NE(warning.find("materialProperties:1"), std::string::npos) << warning;
+    EXPECT_NE(warning.find("old spelling of 'druckerPrager'"), std::string::npos) << warning;
+    EXPECT_EQ(ConstitutiveModelRegistry::currentName("DruckerPrager"), "druckerPrager");
+    EXPECT_EQ(ConstitutiveModelRegistry::currentName("linearElastic"), "linearElastic");
+
+    testing::internal::CaptureStderr();
+    const auto current = ConstitutiveModelRegistry::New(Dictionary::parse("model druckerPrager;" + soil, "materialProperties"));
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "") << "no warning for the current name";
+    EXPECT_EQ(current->type(), "druckerPrager");
+}
+
 TEST(DruckerPrager, ReadsMaterialPropertiesThroughTheRegistry)
 {
-    const std::string good = "model DruckerPrager; rho 2500; E 30e6; nu 0.25; cohesion 5e3; frictionAngle 15;"
+    const std::string good = "model druckerPrager; rho 2500; E 30e6; nu 0.25; cohesion 5e3; frictionAngle 15;"
                              " dilationAngle 0; beta -1; Hc -1e5; residualCohesion 1e3;";
     const auto model = ConstitutiveModelRegistry::New(Dictionary::parse(good, "materialProperties"));
-    ASSERT_EQ(model->type(), "DruckerPrager");
+    ASSERT_EQ(model->type(), "druckerPrager");
     const auto& dp = dynamic_cast<const DruckerPrager&>(*model);
     EXPECT_EQ(dp.parameters().cohesion, 5e3);
     EXPECT_EQ(dp.parameters().Hc, -1e5);
@@ -393,7 +412,7 @@ TEST(DruckerPrager, ReadsMaterialPropertiesThroughTheRegistry)
             EXPECT_NE(std::string(e.what()).find("materialProperties:1"), std::string::npos) << e.what();
         }
     };
-    const std::string base = "model DruckerPrager; rho 2500; E 30e6; nu 0.25; cohesion 5e3; frictionAngle 15; ";
+    const std::string base = "model druckerPrager; rho 2500; E 30e6; nu 0.25; cohesion 5e3; frictionAngle 15; ";
     expectError(base + "dilationAngle 0; beta 2;", "'beta'");
     expectError(base + "dilationAngle 20; beta 1;", "'dilationAngle'");
     expectError(base + "dilationAngle 0; beta 1; Hc -1e4;", "residualCohesion");

@@ -17,7 +17,7 @@ namespace {
 std::unique_ptr<ConstitutiveModel> material(const std::string& extra)
 {
     return ConstitutiveModelRegistry::New(Dictionary::parse(
-        "model DruckerPrager; rho 2000; E 30e6; nu 0.25; cohesion 1e4; frictionAngle 30; dilationAngle 5; beta -1; " + extra,
+        "model druckerPrager; rho 2000; E 30e6; nu 0.25; cohesion 1e4; frictionAngle 30; dilationAngle 5; beta -1; " + extra,
         "materialProperties"));
 }
 

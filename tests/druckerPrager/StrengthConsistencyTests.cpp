@@ -17,7 +17,7 @@ using namespace periSlide::test;
 
 namespace {
 
-const std::string base = "model DruckerPrager; rho 2000; E 30e6; nu 0.25; cohesion 1e4; beta -1; ";
+const std::string base = "model druckerPrager; rho 2000; E 30e6; nu 0.25; cohesion 1e4; beta -1; ";
 
 // The error must be an InputError naming the key and the dictionary's line.
 void expectInputError(const std::string& text, const std::string& key)
@@ -247,7 +247,7 @@ TEST(DruckerPragerStrength, ConvertedPaperModuliReproduceEquation36)
 // `cone planeStrain` has no beta (beta places a cone between the corners), and cone is one of two words.
 TEST(DruckerPragerStrength, PlaneStrainConeWithBetaOrAnUnknownConeIsAnInputError)
 {
-    const std::string soil = "model DruckerPrager; rho 2000; E 30e6; nu 0.25; cohesion 1e4; frictionAngle 20; dilationAngle 5; ";
+    const std::string soil = "model druckerPrager; rho 2000; E 30e6; nu 0.25; cohesion 1e4; frictionAngle 20; dilationAngle 5; ";
     expectInputError(soil + "cone planeStrain; beta 1;", "beta");
     expectInputError(soil + "cone innerCorners;", "cone");
     EXPECT_NO_THROW(ConstitutiveModelRegistry::New(Dictionary::parse(soil + "cone planeStrain;", "materialProperties")));

@@ -40,7 +40,7 @@ dx 0.5;
 regions { soil { type polygon; vertices ((0 0) ($B 0) ($B $toeY) ($toeX $toeY) ($crest $Htotal) (0 $Htotal)); material soil; } }
 )";
 const char* const materialProperties = R"(FoamFile { version 2.0; format ascii; class dictionary; object materialProperties; }
-model DruckerPrager; rho 2000; E 100e6; nu 0.3;
+model druckerPrager; rho 2000; E 100e6; nu 0.3;
 cohesion 10e3;
 frictionAngle 20;
 dilationAngle 9;

@@ -28,7 +28,7 @@ struct Block {
                                    "blockParticlesDict");
         cloud = generateParticles(d);
         properties = PeridynamicProperties::read(Dictionary::parse("horizonFactor 3;", "peridynamicProperties"), cloud.dx);
-        material = Dictionary::parse("model DruckerPrager; rho 2000; E 2e7; nu 0.3; cohesion 4e3; frictionAngle 20; "
+        material = Dictionary::parse("model druckerPrager; rho 2000; E 2e7; nu 0.3; cohesion 4e3; frictionAngle 20; "
                                      "dilationAngle 0; beta -1;",
                                      "materialProperties");
     }

@@ -22,7 +22,7 @@ constexpr double rho = 2000, E = 20e6, nu = 0.25, dx = 0.5;
 std::unique_ptr<ConstitutiveModel> weakSoil()
 {
     return std::make_unique<DruckerPrager>(
-        Dictionary::parse("model DruckerPrager; rho 2000; E 20e6; nu 0.25; cohesion 0; frictionAngle 10; dilationAngle 0; beta -1;"));
+        Dictionary::parse("model druckerPrager; rho 2000; E 20e6; nu 0.25; cohesion 0; frictionAngle 10; dilationAngle 0; beta -1;"));
 }
 
 std::unique_ptr<ExplicitSolver<2>> column(std::unique_ptr<ConstitutiveModel> material)
@@ -116,5 +116,5 @@ TEST(ElasticGeostaticStage, MovesLikeTheElasticPartAndLeavesTheStrengthAlone)
     thenFull->initialiseAccelerations(Eigen::Vector2d(0, -9.81));
     thenFull->run(stages(true, true), dt, nullptr, log);
     EXPECT_GT(largestPlasticStrain(*thenFull), 1e-6);
-    EXPECT_NE(log.str().find("elastic part of DruckerPrager only"), std::string::npos) << log.str();
+    EXPECT_NE(log.str().find("elastic part of druckerPrager only"), std::string::npos) << log.str();
 }

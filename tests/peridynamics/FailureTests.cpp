@@ -36,7 +36,7 @@ std::unique_ptr<ExplicitSolver<2>> makeSolver(const ParticleCloud& cloud, Eigen:
     std::unique_ptr<ConstitutiveModel> material;
     if (druckerPrager) // the soil of Table 2
         material = std::make_unique<DruckerPrager>(Dictionary::parse(
-            "model DruckerPrager; rho 2500; E 30e6; nu 0.25; cohesion 5e3; frictionAngle 15; dilationAngle 0; beta 1;"));
+            "model druckerPrager; rho 2500; E 30e6; nu 0.25; cohesion 5e3; frictionAngle 15; dilationAngle 0; beta 1;"));
     else
         material = std::make_unique<LinearElastic>(rho, E, nu);
     return std::make_unique<ExplicitSolver<2>>(cloud, p, std::move(material), g);

@@ -24,7 +24,7 @@ std::unique_ptr<ConstitutiveModel> material(bool druckerPrager)
 {
     if (druckerPrager)
         return std::make_unique<DruckerPrager>(Dictionary::parse(
-            "model DruckerPrager; rho 2500; E 30e6; nu 0.25; cohesion 5e3; frictionAngle 15; dilationAngle 0; beta 1;"));
+            "model druckerPrager; rho 2500; E 30e6; nu 0.25; cohesion 5e3; frictionAngle 15; dilationAngle 0; beta 1;"));
     return std::make_unique<LinearElastic>(2500, 30e6, 0.25);
 }
 } // namespace

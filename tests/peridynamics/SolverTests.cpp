@@ -345,7 +345,7 @@ TEST(Solver, TheRestartKeepsTheInternalVariablesBondByBond)
     const ParticleCloud cloud = test::squareLattice(30, 10, 0.5);
     auto soil = [&] {
         return std::make_unique<ExplicitSolver<2>>(cloud, props(cloud.dx), std::make_unique<DruckerPrager>(Dictionary::parse(
-            "model DruckerPrager; rho 2000; E 2e7; nu 0.3; cohesion 5e3; frictionAngle 30; dilationAngle 0; beta 1;")),
+            "model druckerPrager; rho 2000; E 2e7; nu 0.3; cohesion 5e3; frictionAngle 30; dilationAngle 0; beta 1;")),
             Eigen::Vector2d::Zero());
     };
     auto writer = soil();

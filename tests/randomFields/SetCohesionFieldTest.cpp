@@ -181,7 +181,7 @@ std::string withoutMean(std::string d)
     d.erase(d.find("mean 5000;\n"), 11);
     return d;
 }
-const char* const materials = "FoamFile { class dictionary; object materialProperties; }\nmodel DruckerPrager; rho 2500; E 30e6; nu 0.25;\n"
+const char* const materials = "FoamFile { class dictionary; object materialProperties; }\nmodel druckerPrager; rho 2500; E 30e6; nu 0.25;\n"
                               "cohesion 5e3;\nfrictionAngle 15;\n";
 } // namespace
 

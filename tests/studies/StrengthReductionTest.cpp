@@ -168,7 +168,7 @@ TEST(ReducedStrength, MaterialPropertiesEditedInPlaceWithItsComments)
 {
     test::TemporaryDirectory dir;
     const std::string head = "FoamFile { version 2.0; format ascii; class dictionary; object materialProperties; }\n"
-                             "// Table 1 soil\nmodel           DruckerPrager;\nrho 2000;   // kg/m^3\nE 100e6;\nnu 0.3;\n";
+                             "// Table 1 soil\nmodel           druckerPrager;\nrho 2000;   // kg/m^3\nE 100e6;\nnu 0.3;\n";
     const fs::path file = dir.write("materialProperties", head + "cohesion        10e3;   // Pa (c')\n"
                                                                  "/* the angles */ frictionAngle 20;  // degrees\n"
                                                                  "dilationAngle   9;   // degrees\nbeta 1;\n");
@@ -187,10 +187,14 @@ TEST(ReducedStrength, MaterialPropertiesEditedInPlaceWithItsComments)
     EXPECT_EQ(back.frictionAngle, r.frictionAngle);
 
     // A tension cut-off is a strength too; no dilationAngle: none written.
-    const fs::path f2 = dir.write("m2", "model DruckerPrager;\ncohesion 4000;\nfrictionAngle 30;\ntensionCutoff 1000;\n");
+    const fs::path f2 = dir.write("m2", "model druckerPrager;\ncohesion 4000;\nfrictionAngle 30;\ntensionCutoff 1000;\n");
     writeSoilStrength(f2, reduceStrength(readSoilStrength(f2), 2));
-    EXPECT_EQ(readFileToString(f2), "model DruckerPrager;\ncohesion 2000;\nfrictionAngle " + formatNumber(reducedAngle(30, 2)) +
+    EXPECT_EQ(readFileToString(f2), "model druckerPrager;\ncohesion 2000;\nfrictionAngle " + formatNumber(reducedAngle(30, 2)) +
                                         ";\ntensionCutoff 500;\n");
+
+    // The old spelling of the model's name, as pdFoam still reads it (with a warning).
+    const fs::path f3 = dir.write("m3", "model DruckerPrager;\ncohesion 4000;\nfrictionAngle 30;\n");
+    EXPECT_EQ(readSoilStrength(f3).cohesion, 4000);
 }
 
 TEST(ReducedStrength, BadMaterialsNameTheFileAndLine)
@@ -200,12 +204,12 @@ TEST(ReducedStrength, BadMaterialsNameTheFileAndLine)
     std::string e = err("model LinearElastic;\nE 1e6;\n");
     EXPECT_NE(e.find("materialProperties:1:"), std::string::npos) << e;
     EXPECT_NE(e.find("Drucker-Prager"), std::string::npos) << e;
-    e = err("model DruckerPrager;\ncohesion 1e4;\nfrictionAngle 20;\nHc -1e5;\nresidualCohesion 0;\n");
+    e = err("model druckerPrager;\ncohesion 1e4;\nfrictionAngle 20;\nHc -1e5;\nresidualCohesion 0;\n");
     EXPECT_NE(e.find("materialProperties:4:"), std::string::npos) << e;
     EXPECT_NE(e.find("not supported"), std::string::npos) << e;
-    e = err("model DruckerPrager;\ncohesion 1e4;\nfrictionAngle 95;\n");
+    e = err("model druckerPrager;\ncohesion 1e4;\nfrictionAngle 95;\n");
     EXPECT_NE(e.find("materialProperties:3:"), std::string::npos) << e;
-    e = err("model DruckerPrager;\ncohesion 1e4;\nfrictionAngle 20;\ndilationAngle 25;\n");
+    e = err("model druckerPrager;\ncohesion 1e4;\nfrictionAngle 20;\ndilationAngle 25;\n");
     EXPECT_NE(e.find("materialProperties:4:"), std::string::npos) << e;
 }
 
@@ -275,7 +279,7 @@ struct StandInCase {
         dir.write("slope/system/controlDict", "endTime 6;\n");
         dir.write("slope/system/strengthReductionDict",
                   "factors (1 2);\ntolerance 0.125;\n" + criterion + "\nkeepTrials summary;\n");
-        dir.write("slope/constant/materialProperties", "model DruckerPrager; // soil\ncohesion 10e3;\nfrictionAngle 20;\n");
+        dir.write("slope/constant/materialProperties", "model druckerPrager; // soil\ncohesion 10e3;\nfrictionAngle 20;\n");
         dir.write("slope/constant/particles/positions", "stand-in\n");
         writeField(root / "0" / "cohesion", std::vector<double>{9e3, 11e3}, {});
         dir.write("slope/postProcessing/slopeStability/slopeStabilitySummary", "factorOfSafety 1.38;\n");

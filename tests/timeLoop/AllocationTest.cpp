@@ -88,7 +88,7 @@ std::unique_ptr<ExplicitSolver<Dim>> shakenSoilSlope(const ParticleCloud& cloud,
     auto solver = std::make_unique<ExplicitSolver<Dim>>(
         cloud, properties,
         std::make_unique<DruckerPrager>(Dictionary::parse(
-            "model DruckerPrager; rho 2000; E 2e7; nu 0.3; cohesion 2e3; frictionAngle 30; dilationAngle 0; beta 1;")),
+            "model druckerPrager; rho 2000; E 2e7; nu 0.3; cohesion 2e3; frictionAngle 30; dilationAngle 0; beta 1;")),
         gravity<Dim>());
     std::vector<label> base;
     for (std::size_t i = 0; i < cloud.size(); ++i)

@@ -75,7 +75,7 @@ void writeSlipBand(const Case& c, const CriticalCircle& critical, const std::fil
     const auto times = c.completeTimes(std::cout); // a time left incomplete by a killed run is skipped
     auto t = times.rbegin();
     while (t != times.rend() && !std::filesystem::exists(c.timePath(t->name) / "equivalentPlasticStrain")) ++t;
-    if (t == times.rend()) throw Error("-slipBand: no time directory holds equivalentPlasticStrain (run pdFoam with DruckerPrager first)");
+    if (t == times.rend()) throw Error("-slipBand: no time directory holds equivalentPlasticStrain (run pdFoam with the druckerPrager model first)");
     const auto file = c.timePath(t->name) / "equivalentPlasticStrain";
     const auto strain = readField<double>(file);
     if (strain.size() != cloud.size())
