@@ -36,7 +36,8 @@ find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 # are: twice the bonds per pass of the pair-block products): by default the build targets the build
 # host's CPU, as GROMACS and LAMMPS builds do. For cluster nodes that differ from the build host,
 # name their architecture (-DPERISLIDE_ARCH=x86-64-v3, znver4, ...), or give an empty value for the
-# compiler's generic target (portable: the slope benchmark is 2 to 3 times slower there).
+# compiler's generic target (portable, but without the wide vector units the kernels are written
+# for: doc/performance.md).
 set(PERISLIDE_ARCH "native" CACHE STRING "-march= of the build (native: the build host's CPU; empty: the compiler's generic target)")
 if(PERISLIDE_ARCH)
   include(CheckCXXCompilerFlag)

@@ -19,8 +19,8 @@ template <class T> constexpr bool isLabel = std::is_same_v<T, label>;
 
 // One number as `os << std::setprecision(precision) << x` writes it (printf's %.*g, which
 // std::to_chars with chars_format::general reproduces), without the stream's cost per number
-// (glibc's printf formats a double through multiple-precision arithmetic): the tutorial's sigma
-// and D (2040 particles, 8 digits) took 9.8 ms through the stream, 3.1-3.7 ms this way.
+// (glibc's printf formats a double through multiple-precision arithmetic; std::to_chars does
+// not), for fields written every write time.
 template <class T> void appendNumber(std::string& out, T x, int precision)
 {
     char buffer[128];
@@ -181,8 +181,7 @@ void writeField(const std::filesystem::path& path, const std::vector<T>& values,
         os << values.size() << "\n(";
         if (options.format == WriteFormat::binary) {
             constexpr std::size_t itemBytes = FieldTraits<T>::nComponents * 8;
-            // The items' components back to back: one write (52k bond stresses 10-13 -> 3.3-3.8 ms,
-            // file sync included).
+            // The items' components back to back: one write for the whole field, not one per item.
             if constexpr (sizeof(T) == itemBytes) {
                 if (!values.empty()) os.write(rawBytes(values.front()), static_cast<std::streamsize>(values.size() * itemBytes));
             } else {

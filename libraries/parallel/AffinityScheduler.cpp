@@ -19,9 +19,8 @@ void AffinityScheduler::reset(std::int64_t nItems, int nThreads)
         throw Error("AffinityScheduler: " + std::to_string(nItems) + " items for " + std::to_string(nThreads) + " threads");
     // The same loop again (same items and threads) after a complete round: each thread starts with
     // as many items as it processed in that round, so that a steady difference in speed between the
-    // cores moves the split instead of being stolen anew every round; a stolen item's data then
-    // went to the thief's core and back every step (measured on the 2-core VM when its cores were
-    // far apart: 4 % a step).
+    // cores moves the split instead of being stolen anew every round (a stolen item's data goes to
+    // the thief's core and back every step).
     if (nThreads != nThreads_) {
         ranges_ = std::make_unique<Range[]>(nThreads);
         taken_ = std::make_unique<Taken[]>(nThreads); // no takings: the equal split

@@ -8,9 +8,8 @@
 // n t / T to n (t + 1) / T); when the same loop runs again, each thread's range is as long as the
 // number of items it processed the last time (the counts, in thread order, not the items a thief
 // took), so that a steady imbalance moves the split instead of being stolen anew every round.
-// A dynamic schedule balances too, but hands the items to the threads in a new order every step:
-// on the 2-core VM of the benchmarks the solver's step was 13 % slower with it than with a static
-// schedule (both cores equally fast).
+// A dynamic schedule balances too, but hands the items to the threads in a new order every step,
+// so that their data moves between the cores' caches every step.
 //
 // Which thread processes an item changes nothing in the results as long as items write disjoint
 // data, as the solver's do.

@@ -1,7 +1,6 @@
 #pragma once
 // Independent jobs run at once on the OpenMP threads: the files of one write time. Writing a file
-// is mostly the kernel copying it into the page cache, one thread's work (about 0.3-0.7 GB/s on the
-// project's VM, whose 2 cores took 9-20 ms for 6.3 MB from one thread and 2.5-8 ms from two); meanwhile
+// is mostly the kernel copying it into the page cache, one thread's work for each file; meanwhile
 // the solver's other threads would only wait for the next step.
 
 #include <functional>

@@ -3,8 +3,7 @@
 // open on a thread, writeFileAtomically() on that thread writes each file's temporary copy as
 // always and leaves the rest (fsync, then the rename that publishes the file) to
 // publishInBackground(), which does it on a background thread, file by file in the order written.
-// The solver's time steps go on meanwhile (a write time of the seismic-slope tutorial, 17 files,
-// waited about 18 ms for the disk on the project's VM; 65 write times a run).
+// The solver's time steps go on meanwhile instead of waiting for the disk at every write time.
 // What a killed process leaves: the files published so far, the hidden temporary copies
 // (.name.tmpPID-N) of the others, and every older file untouched. The solver writes
 // restart/restartProperties last, and resumes only from a restart/ that has it: a restart is read

@@ -7,8 +7,8 @@
 // one core to the other every step. A lattice generated row by row along the long side of a slope
 // (121 particles a row, 20 rows) puts a neighbour up to 3 x 121 indices away and cuts the slope
 // across its whole width between two threads; ordered column by column along the long side, a
-// neighbour is at most 3 x 20 indices away and the cut is the slope's height. (Measured on the
-// tutorial, 2 threads: pdFoam about 10 % faster.) This is what OpenFOAM's renumberMesh does for
+// neighbour is at most 3 x 20 indices away and the cut is the slope's height. This is what
+// OpenFOAM's renumberMesh does for
 // meshes (bandwidth reduction); for particles filling a region, slabs along the longest side of the
 // bounding box give it directly, without a graph.
 //

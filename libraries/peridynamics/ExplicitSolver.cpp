@@ -194,7 +194,7 @@ template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec
         contact_->computeForces(s.x, s.v, s.bonds.intact, dt, contactForce_);
     }
     // Forces gathered per particle, second half kick (damping implicit in v_n+1), constraints.
-    // (Reciprocals: a division per particle and component was about 1 % of a step.)
+    // (Reciprocals: one division here instead of one per particle and component.)
     const double inverseRho = 1.0 / rho_, inverseDenominator = 1.0 / (1.0 + 0.5 * c * dt);
     const bool withContact = contact_.has_value();
     forEachParticleOnItsThread(model_, [&](std::size_t i) {

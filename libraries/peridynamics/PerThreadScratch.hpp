@@ -1,11 +1,10 @@
 #pragma once
 // One work buffer per OpenMP thread, each allocated (and first written) by the thread that uses
-// it, inside the parallel region, never by the master thread for all of them before it. On the
-// 2-core VM of the benchmarks, with its two cores far apart (a 500-600 ns round trip of a cache
-// line), scratch that the master thread had allocated for the other thread made that thread's
-// pair products 40-60 % slower (its stores to the scratch held up the loads that followed them)
-// and the two-thread step 0.85 -> 0.71 ms; the same scratch allocated by the master with 8 KiB
-// between the threads' parts gained little.
+// it, inside the parallel region, never by the master thread for all of them before it: scratch
+// that one thread allocated and first wrote for another starts out in the first one's cache (and,
+// on several sockets, memory), and where cores are far apart the other thread's stores to it then
+// hold up the loads that follow them. Padding between the threads' parts of one shared buffer
+// does not remove that.
 
 #include <omp.h>
 

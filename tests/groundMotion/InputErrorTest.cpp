@@ -1,6 +1,5 @@
-// Review finding 4: bad input in the dictionaries of prepareGroundMotion is an InputError that
-// names the file, the line and the key, and says what was expected (before the fix several were
-// plain Errors without a location). Each case below is parsed from text whose line numbers the
+// Bad input in the dictionaries of prepareGroundMotion is an InputError that names the file, the
+// line and the key, and says what was expected (not a plain Error without a location). Each case below is parsed from text whose line numbers the
 // test knows; a Butterworth corner at the record's Nyquist frequency is lowered with a note.
 
 #include "core/Dictionary.hpp"

@@ -85,8 +85,8 @@ TEST(PrepareGroundMotionApp, TutorialDictionaryWritesTheSolverInput)
     }
     EXPECT_EQ(table(45.0), 0.0);
     EXPECT_EQ(table.direction, Vector3(1, 0, 0));
-    // The ground ends at rest and in place (review finding 1: 1.4 mm/s and 2.2 cm growing to 5 cm
-    // before the fix). The exact integrals of the piecewise-linear table; the file keeps 10
+    // The ground ends at rest and in place (the filter and resampling after the baseline step must
+    // not put a drift back). The exact integrals of the piecewise-linear table; the file keeps 10
     // significant digits (errors <= 1.5e-9 m/s^2 a sample, bounded in the sums by 40 s x 1.5e-9 =
     // 6e-8 m/s and 40^2/2 x 1.5e-9 = 1.2e-6 m, random in practice and far smaller): 1e-6 m/s, 1e-5 m.
     const auto [vEnd, dEnd] = endVelocityAndDisplacement(table);
@@ -135,8 +135,7 @@ TEST(PrepareGroundMotionApp, RealRecordProcessedAndScaled)
     EXPECT_NE(table.description.find("RSN1044_NORTHR_NWH360.AT2"), std::string::npos);
     EXPECT_NE(table.description.find("Newhall - Fire Sta"), std::string::npos);
     EXPECT_NE(table.description.find("polynomial"), std::string::npos);
-    // At rest and in place at 60 s (review finding 1: 6.9 mm/s, 0.33 m growing to 0.47 m before
-    // the fix); file precision as in the tutorial test (60 s: 9e-8 m/s, 2.7e-6 m worst case).
+    // At rest and in place at 60 s (no drift put back after the baseline step); file precision as in the tutorial test (60 s: 9e-8 m/s, 2.7e-6 m worst case).
     const auto [vEnd, dEnd] = endVelocityAndDisplacement(table);
     std::cout << "RSN1044 constant/groundMotion at " << table.endTime() << " s: v " << vEnd << " m/s, d " << dEnd << " m\n";
     EXPECT_NEAR(vEnd, 0.0, 1e-6);
@@ -227,9 +226,9 @@ TEST(PrepareGroundMotionApp, SuiteOfPulseLikeAndNonPulseSyntheticMotions)
 
 TEST(PrepareGroundMotionApp, PulseClassDoesNotDependOnTheTargetPga)
 {
-    // Review finding 2: the class was computed after scaling, so a pulse (PGV 0.5 m/s as made)
-    // scaled to a small PGA failed the PGV >= 30 cm/s check. The class is now that of the motion
-    // as read: the same at 0.02 g (scaled PGV ~0.1 m/s) and 0.5 g.
+    // The class is that of the motion as read, not as scaled (scaled to a small PGA, a pulse of
+    // PGV 0.5 m/s would fail the PGV >= 30 cm/s check): the same at 0.02 g (scaled PGV ~0.1 m/s)
+    // and 0.5 g.
     for (const char* target : {"0.02", "0.5"}) {
         SCOPED_TRACE(target);
         TemporaryDirectory tmp;
@@ -326,8 +325,8 @@ TEST(PrepareGroundMotionApp, TypoInTheDictionaryIsAnError)
 
 TEST(PrepareGroundMotionApp, BadAnalysisSettingsAndPartnerStepNameTheirLine)
 {
-    // Review finding 4: analysis.damping and periods were not validated, and a partner of another
-    // time step was an Error without a location. Each is now exit 1 with file:line and the key.
+    // analysis.damping and periods are validated, and a partner of another time step is refused:
+    // each is exit 1 with file:line and the key.
     const std::string head = "FoamFile { version 2.0; format ascii; class dictionary; object prepareGroundMotionDict; }\n"
                              "motion synthetic;\nsynthetic { model stochastic; duration 5; deltaT 0.01; }\ndirection (1 0 0);\n";
     struct Case {

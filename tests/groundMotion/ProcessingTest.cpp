@@ -314,9 +314,9 @@ TEST(Processing, SettingsFromADictionary)
     EXPECT_THROW((void)ProcessingSettings::read(Dictionary::parse("deltaT controlDict;", "processing")), InputError);
 }
 
-// Review finding 1: the filter after the baseline step (its padding dropped) and the resampling
-// put a drift back: RSN1044 ended at 6.9 mm/s and 0.33 m, 0.47 m at 60 s. Now the baseline step
-// runs again after them; the solver's table must end at rest and in place, and stay there.
+// The filter after the baseline step (its padding dropped) and the resampling can put a drift
+// back (on RSN1044, metres of displacement by 60 s), so the baseline step runs again after them;
+// the solver's table must end at rest and in place, and stay there.
 // Tolerances 1e-7 m/s and 1e-6 m: the conditions are imposed on the trapezoidal sums, so only
 // round-off is left (sums of ~3e4 terms of ~1e-3 m/s: ~1e-14) plus the difference between the
 // trapezoidal displacement and the exact one of the piecewise-linear table used here,

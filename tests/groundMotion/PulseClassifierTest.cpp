@@ -79,8 +79,8 @@ TEST(PulseClassifier, MavroeidisPapageorgiouPulseWithMildNoiseIsPulseLike)
 
 TEST(PulseClassifier, StochasticNonPulseMotionsAreNotPulseLike)
 {
-    // Review finding 2: with the earlier generator seeds 11, 15, 20 had PI > 0.85 and were saved
-    // only by PGV < 30 cm/s or a late arrival; at 0.4 g seed 11 became pulse-like. Here every
+    // A stochastic motion must not pass for a pulse on its PI alone (the PGV and arrival checks
+    // must not be what saves it, since they depend on the scaling). Here every
     // velocity is scaled to PGV 0.5 m/s, so the PGV check cannot rescue a member and the class
     // rests on PI (scale-free). For the default model (fg 2.5 Hz) and fg 4 Hz, 20 seeds each:
     // none may have PI > 0.85 (none is pulse-like), and at least 15 of 20 must have PI < 0.15

@@ -237,9 +237,9 @@ TEST(RecordReader, TwoColumnFileWithUnitsKey)
 
 TEST(RecordReader, MalformedTwoColumnFilesNameTheirLine)
 {
-    // Review finding 3: every error of a two-column file named line 1, and an uneven step was
-    // reported as the mean step. Each case names the file, the offending line (1-based, counting
-    // comments and blank lines) and what was found.
+    // Each error of a two-column file names the file, the offending line (1-based, counting
+    // comments and blank lines, not always line 1) and what was found (an uneven step as the step
+    // found there, not the mean step).
     TemporaryDirectory tmp;
     const std::string head = "# time (s)  acceleration (g)\n0.00 0.1\n\n0.01 0.2 // comment\n";
     struct Case {
