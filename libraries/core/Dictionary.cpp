@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <mutex>
 #include <sstream>
+#include <unistd.h>
+#include <utility>
 
 namespace periSlide {
 
@@ -302,15 +306,17 @@ private:
         for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
             const Dictionary* d = *it;
             // Prefer the whole name as one key (keys may contain dots), then walk sub-dictionaries.
+            // (A variable the case defines for itself: used, but not a key the program reads, so
+            // left out of the key log.)
             if (const Entry* whole = d->findEntry(name)) {
-                d->markUsed(name);
+                d->used_.insert(name);
                 return *whole;
             }
             const Entry* e = nullptr;
             for (std::size_t i = 0; i < parts.size(); ++i) {
                 e = d->findEntry(parts[i]);
                 if (!e) break;
-                d->markUsed(parts[i]);
+                d->used_.insert(parts[i]);
                 if (i + 1 < parts.size()) {
                     if (!e->isDictionary()) {
                         e = nullptr;
@@ -554,13 +560,48 @@ std::string Dictionary::getWordOrDefault(const std::string& key, const std::stri
     return getWord(key, allowed);
 }
 
-void Dictionary::markUsed(const std::string& key) const { used_.insert(key); }
+namespace {
+/// With PERISLIDE_DICTIONARY_KEYS=<folder> in the environment, every key that a program looks up
+/// (present or not) is written once to <folder>/keys.<pid>, as "<dictionary name>\t<key>": the
+/// keys the code reads, which tests/dictionaryKeys compares with the documented ones.
+class KeyLog {
+public:
+    static KeyLog& instance()
+    {
+        static KeyLog log;
+        return log;
+    }
+    bool enabled() const { return out_.is_open(); }
+    void note(const std::string& dictionary, const std::string& key)
+    {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        if (seen_.emplace(dictionary, key).second) out_ << dictionary << '\t' << key << '\n' << std::flush;
+    }
+
+private:
+    KeyLog()
+    {
+        if (const char* folder = std::getenv("PERISLIDE_DICTIONARY_KEYS"); folder && *folder)
+            out_.open(std::filesystem::path(folder) / ("keys." + std::to_string(::getpid())), std::ios::app);
+    }
+    std::mutex mutex_;
+    std::ofstream out_;
+    std::set<std::pair<std::string, std::string>> seen_;
+};
+} // namespace
+
+void Dictionary::markUsed(const std::string& key) const
+{
+    used_.insert(key);
+    if (KeyLog& log = KeyLog::instance(); log.enabled() && key != "FoamFile") log.note(name_, key);
+}
 
 void Dictionary::markAllUsed() const
 {
-    for (const auto& k : keys()) {
-        markUsed(k);
-        if (isDictionary(k)) subDict(k).markAllUsed();
+    // Not look-ups: left out of the key log.
+    for (const auto& e : entries_) {
+        used_.insert(e.key);
+        if (e.isDictionary()) e.dict->markAllUsed();
     }
 }
 
