@@ -18,6 +18,10 @@ set(PERISLIDE_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder wi
 set(PERISLIDE_SLURM_DIR "${PROJECT_BINARY_DIR}/slurmCluster")
 set(PERISLIDE_SLURM_ENV "${PERISLIDE_SLURM_DIR}/slurm.env")
 
+# Where the runs of the tutorial tests log the dictionary keys the code reads
+# (PERISLIDE_DICTIONARY_KEYS, core/Dictionary), for tests/dictionaryKeys.
+set(PERISLIDE_KEY_LOG_DIR "${PROJECT_BINARY_DIR}/tests/dictionaryKeys/logs")
+
 # One executable per folder tests/<name>/ (all its *.cpp), linking the libraries it names.
 function(periSlide_add_test_suite name)
   cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})

@@ -42,6 +42,14 @@ add_test(NAME tutorial_studies_groundMotionTypes_realRecords
                  ${CMAKE_CURRENT_BINARY_DIR}/runs 1.2 "" 10 ${PERISLIDE_SHARED_DIR}/data/ground-motions)
 set_tests_properties(tutorial_studies_groundMotionTypes_realRecords PROPERTIES TIMEOUT 900 LABELS tutorial SKIP_RETURN_CODE 77)
 
+# The runs of the tutorials log every dictionary key the code reads; tests/dictionaryKeys compares
+# them with the documented keys once all have run (fixture dictionaryKeyLogs).
+get_property(tutorialTests DIRECTORY PROPERTY TESTS)
+list(FILTER tutorialTests INCLUDE REGEX "^tutorial_")
+list(REMOVE_ITEM tutorialTests tutorial_studies_groundMotionTypes_realRecords)
+set_tests_properties(${tutorialTests} PROPERTIES ENVIRONMENT "PERISLIDE_DICTIONARY_KEYS=${PERISLIDE_KEY_LOG_DIR}"
+                     FIXTURES_REQUIRED dictionaryKeyLogFolder FIXTURES_SETUP dictionaryKeyLogs)
+
 add_test(NAME blockParticles_reportsTyposWithFileAndLine
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/runs)
 
