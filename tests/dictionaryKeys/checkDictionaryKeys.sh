@@ -13,8 +13,9 @@
 # sub-dictionary key as well), and a row | `<name>` | stands for the names a user chooses.
 #
 # Fails when
-#   - a key read by the code in an input dictionary (one of a case's system/ or constant/,
-#     constant/particles/ excepted) is in no table for its file and sub-dictionary;
+#   - a key read by the code in an input dictionary (one of a case's system/ or constant/, but
+#     not constant/particles/ or the records system/studyMember, system/strengthReductionTrial
+#     that pdStudy and strengthReduction write) is in no table for its file and sub-dictionary;
 #   - a documented key was read by none of the runs (documented but not read by the code).
 set -eu
 src=$1; logs=$2
@@ -74,7 +75,10 @@ cat "$logs"/keys.* | sort -u | awk -F '\t' -v tablesFile="$tables" '
         file = part[j] "/" part[j + 1]; rest = ""
         for (i = j + 2; i <= m; i++) rest = rest (rest == "" ? "" : "/") part[i]
         if (rest == "") rest = "."
-        if (file ~ /^constant\/particles$/ || rest ~ /^FoamFile(\/|$)/) next
+        # Not inputs: the cloud blockParticles writes, and the records pdStudy and strengthReduction
+        # write into the cases they make (and read back).
+        if (file ~ /^constant\/particles$/ || file == "system/studyMember" || file == "system/strengthReductionTrial") next
+        if (rest ~ /^FoamFile(\/|$)/) next
         found = 0
         for (i = 1; i <= n; i++)
             if (tFile[i] == file && rest ~ tRegex[i]) {

@@ -125,4 +125,36 @@ analysis { plot false; }
 EOF
 } > system/prepareGroundMotionDict
 run log.prepareGroundMotion.suite prepareGroundMotion
+
+# strengthReduction's moving criterion: its keys are read before the block's linear-elastic soil
+# is refused (the method needs a Drucker-Prager soil).
+cd "$work/block"
+{ header strengthReductionDict; echo 'factors (1 2); tolerance 0.1; criterion { type moving; rate 0.01; window 1; } keepTrials summary;'; } > system/strengthReductionDict
+if strengthReduction > log.strengthReduction 2>&1; then fail "strengthReduction took a linear-elastic soil"; fi
+
+# A study of the block, its members a few steps long: the design by sampling, a setting, an entry
+# factor, random fields, and a ground-motion suite of records and a synthetic group.
+{ header prepareGroundMotionDict; echo 'motion synthetic; synthetic { model stochastic; duration 2; deltaT 0.01; } direction (1 0 0);'; } > "$work/block/system/prepareGroundMotionDict"
+c=$work/study && mkdir -p "$c/system" && cd "$c"
+{ header studyDict; cat <<'EOF'
+baseCase "../block";
+memberAllrun "$PERISLIDE_DIR/etc/templates/studyMember/Allrun";
+keep summary;
+groupBy E;
+design sample;
+sampleCoeffs { count 2; seed 3; }
+settings { short { file "system/controlDict"; entry endTime; value 1e-4; } }
+factors
+{
+    E { type entry; file "constant/materialProperties"; entry E; values (2e7 3e7); inMemberName true; }
+    field { type cohesionField; first 0; count 2; set { CoV 0.2; } }
+    motion { type groundMotion; groupBy group; suite { records ("../record/peer/RSN1_TEST.AT2"); recordFolder "../record/peer";
+                                                       noise { model stochastic; count 1; duration 2; deltaT 0.01; } } }
+}
+collect { sweep E; against nParticles; coupled (motion E); bootstrapResamples 100; confidenceLevel 0.9; }
+EOF
+} > system/studyDict
+run log.pdStudy.create pdStudy create
+run log.pdStudy.run pdStudy run
+run log.pdStudy.collect pdStudy collect
 echo "keyVariants: OK"

@@ -6,6 +6,7 @@
 #include "core/ArgumentParser.hpp"
 #include "core/DictionaryEditor.hpp"
 
+#include <cstdlib>
 #include <iostream>
 
 using namespace periSlide;
@@ -31,6 +32,9 @@ std::string entryAsWritten(const Entry& e, const std::string& value)
 
 int main(int argc, char** argv)
 {
+    // The keys pdDictionary looks up are the ones its user asks for, not keys of an application:
+    // kept out of the key log of tests/dictionaryKeys (core/Dictionary).
+    ::unsetenv("PERISLIDE_DICTIONARY_KEYS");
     return runApplication("pdDictionary", [&] {
         ArgumentParser args("pdDictionary",
                             "Print, set, add or remove an entry of a dictionary file, OpenFOAM's foamDictionary. An edit\n"
