@@ -18,8 +18,9 @@ double ConstitutiveModel::elasticEnergyDensity(const Eigen::Matrix3d& stress) co
     return p * p / (2.0 * bulkModulus()) + s.squaredNorm() / (4.0 * shearModulus());
 }
 
-void ConstitutiveModel::integrate(Batch& batch) const
+void ConstitutiveModel::integrate(const Batch& batch) const
 {
+    // The scalar update of every bond of the batch (the lanes past count are left alone).
     static constexpr int row[6] = {0, 0, 0, 1, 1, 2}, col[6] = {0, 1, 2, 1, 2, 2};
     for (int c = 0; c < batch.count; ++c) {
         Eigen::Matrix3d gamma, sigma;

@@ -72,30 +72,33 @@ public:
     /// implementations must not modify the model object.
     virtual void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, InternalVariables q) const = 0;
 
-    /// Up to `lanes` bonds at once, in structure-of-arrays form (component-major: xx xy xz yy yz zz
-    /// for both the strain increment and the stress), for the vectorised 2D kernel. The default
-    /// calls integrate() bond by bond; a model may override it with a loop the compiler vectorises.
-    /// The internal variables are rows too: variable k of lane c at q[k * qStride + c], all `lanes`
-    /// lanes of every row readable and writable and holding a valid state (lanes past `count` a copy
-    /// of some bond's), so that a model loads and stores whole vectors: the caller keeps only the
-    /// lanes below `count`, and may find the stress and variables of the others overwritten.
-    /// (16: the plane-strain kernel's stress update then works on two AVX-512 registers per value,
-    /// two independent chains; DruckerPrager takes its batch as two vectors of 8 side by side.)
-    static constexpr int lanes = 16;
-    /// With `planeStrain` the out-of-plane components are zero in every lane: the strain increments'
-    /// xz, yz and zz, and the stress's xz and yz, which the caller then need not fill, and which a
-    /// model must take as zero, neither reading nor writing those rows (plane strain: they start at
-    /// zero, and with zero xz, yz increments and a rotation about z nothing makes them otherwise).
+    /// Many bonds at once, for a vectorised kernel: a Batch is `width` lanes (the kernel's choice)
+    /// in structure-of-arrays rows, component-major (xx xy xz yy yz zz) for both the strain
+    /// increment and the stress, of which the first `count` are bonds. The internal variables are
+    /// rows too: variable k of lane c at q[k * qStride + c]. All `width` lanes of every row are
+    /// readable and writable and hold a valid state (lanes past `count` a copy of some bond's), so
+    /// that a model may load and store whole vectors; the caller keeps only the lanes below
+    /// `count`, and may find the others overwritten.
+    /// With `planeStrain` the out-of-plane components are zero in every lane: the strain
+    /// increments' xz, yz and zz, and the stress's xz and yz, which the caller then need not fill,
+    /// and which a model must take as zero, neither reading nor writing those rows (plane strain:
+    /// they start at zero, and with zero xz, yz increments and a rotation about z nothing makes
+    /// them otherwise).
     struct Batch {
-        int count = 0;
+        int width = 0; // lanes in every row
+        int count = 0; // of them bonds: count <= width
         bool planeStrain = false;
-        double strainIncrement[6][lanes];
-        double stress[6][lanes];
+        double* strainIncrement[6] = {}; // row k: `width` lanes of component k
+        double* stress[6] = {};
         double* q = nullptr; // (none for a model without internal variables)
         std::size_t qStride = 0;
         InternalVariables variables(int lane) const { return {q ? q + lane : nullptr, qStride}; }
     };
-    virtual void integrate(Batch& batch) const;
+    /// A NEW MATERIAL NEEDS ONLY THE SCALAR integrate() ABOVE. This default runs it lane by lane
+    /// (count of them), which is correct for every model; a model may override it with a
+    /// vectorised update for speed (DruckerPrager does, in DruckerPragerBatch.cpp) that must give
+    /// the scalar result lane by lane (tests/constitutive: a batch against the scalar update).
+    virtual void integrate(const Batch& batch) const;
 
     /// Complementary elastic energy density 1/2 sigma : D^-1 : sigma (J/m^3) of a stress, for energy
     /// balances; models with plastic strain report the elastic part only.
@@ -109,6 +112,31 @@ public:
     /// codes), so that a slope near failure carries its weight before the full model applies. It
     /// leaves the bonds' internal variables alone.
     virtual std::unique_ptr<ConstitutiveModel> elasticPart() const;
+};
+
+/// The rows of a Batch of Width lanes held by value (a kernel's, or a test's, local storage):
+/// view() is the Batch over them.
+template <int Width> struct BatchArrays {
+    int count = 0;
+    bool planeStrain = false;
+    double strainIncrement[6][Width];
+    double stress[6][Width];
+    double* q = nullptr;
+    std::size_t qStride = 0;
+    ConstitutiveModel::Batch view()
+    {
+        ConstitutiveModel::Batch b;
+        b.width = Width;
+        b.count = count;
+        b.planeStrain = planeStrain;
+        for (int k = 0; k < 6; ++k) {
+            b.strainIncrement[k] = strainIncrement[k];
+            b.stress[k] = stress[k];
+        }
+        b.q = q;
+        b.qStride = qStride;
+        return b;
+    }
 };
 
 /// Models by name. Each model's .cpp registers itself with a static ConstitutiveModelRegistration.

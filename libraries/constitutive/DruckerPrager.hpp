@@ -215,20 +215,24 @@ public:
     /// (The using-declaration keeps any other overload of the base, e.g. a batched one, visible.)
     using ConstitutiveModel::integrate;
     void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, InternalVariables q) const override;
-    /// The same update for up to `lanes` bonds (the vectorised 2D kernel), all 16 lanes at once as
-    /// two vectors of eight in SIMD registers (GCC vector extensions): the strength of each bond, the elastic predictor,
-    /// ||s_tr||, the yield / cut-off check and, without hardening (Hc = Hphi = Hpsi = 0), the
-    /// closed-form return to the cone or to its apex, selected lane by lane. The other lanes
-    /// (cut-off returns, any return with hardening, lanes within round-off of a surface) go through
-    /// the scalar integrate() above.
+    /// The same update for many bonds at once (the vectorised 2D kernel), in DruckerPragerBatch.cpp:
+    /// blocks of `batchBlock` lanes as two vectors of eight in SIMD registers (lanes/Two.hpp; a
+    /// batch whose width is not a multiple of it goes through the scalar default): the strength of
+    /// each bond, the elastic predictor, ||s_tr||, the yield / cut-off check and, without hardening
+    /// (Hc = Hphi = Hpsi = 0), the closed-form return to the cone or to its apex, selected lane by
+    /// lane. The other lanes (cut-off returns, any return with hardening, lanes within round-off
+    /// of a surface) go through the scalar code.
     /// Elastic lanes are bit-identical to the scalar integrate() (its operations in its order; the
     /// library is compiled with -ffp-contract=off: no FMA fusion), so are all lanes of a model with
     /// hardening; cone and apex returns without hardening agree with it to round-off (about 1e-15
     /// of the stresses: the scalar Newton iteration stops at |f| <= 8 eps, and ||s|| is summed in
     /// another order). Trigonometry only for bonds whose friction angle differs from the
-    /// dictionary's phi0 and psi0 (a per-particle friction field, or softening of phi). All 16 lanes'
+    /// dictionary's phi0 and psi0 (a per-particle friction field, or softening of phi). All lanes'
     /// variables are loaded and stored as rows (lanes past `count` included: the Batch contract).
-    void integrate(Batch& batch) const override;
+    void integrate(const Batch& batch) const override;
+    /// The lanes the batched update takes at once (two vectors of eight doubles: two independent
+    /// chains of square roots and divisions, whose latency one alone leaves exposed).
+    static constexpr int batchBlock = 16;
 
     /// Eq. 18 at the bond's current strength, strengthAt(q, q[equivalentPlasticStrain]).
     double yieldFunction(const Eigen::Matrix3d& stress, InternalVariables q) const;
@@ -270,8 +274,9 @@ private:
     /// has already computed (bit-identical to strengthAt and coefficients).
     void correct(const Eigen::Matrix3d& trial, double cN, double phiN, double psiN, Coefficients atN,
                  Eigen::Matrix3d& stress, InternalVariables q) const;
-    /// integrate(Batch&), with or without the plane-strain batch's out-of-plane rows.
-    template <bool PlaneStrain> void integrateBatch(Batch& batch) const;
+    /// integrate(const Batch&) for one block of batchBlock lanes, with or without the plane-strain
+    /// batch's out-of-plane rows.
+    template <bool PlaneStrain> void integrateBatch(const Batch& batch) const;
 
     Parameters par_;
     SourceLocation softeningWhere_; // of softeningDisplacement, for the error of regularise()

@@ -35,14 +35,14 @@ void LinearElastic::integrate(const Eigen::Matrix3d& gamma, Eigen::Matrix3d& str
     stress.diagonal().array() += lambda_ * gamma.trace();
 }
 
-void LinearElastic::integrate(Batch& b) const
+void LinearElastic::integrate(const Batch& b) const
 {
     // The same update, all lanes at once (lanes past count hold padding and are ignored); in plane
     // strain without the out-of-plane rows (zero).
     if (b.planeStrain) {
         // (Written out: a loop over the rows {0, 1, 3} inside this one did not vectorise.)
 #pragma omp simd
-        for (int c = 0; c < lanes; ++c) {
+        for (int c = 0; c < b.width; ++c) {
             const double exx = b.strainIncrement[0][c], exy = b.strainIncrement[1][c], eyy = b.strainIncrement[3][c];
             const double trace = exx + eyy;
             b.stress[0][c] = (b.stress[0][c] + 2.0 * mu_ * exx) + lambda_ * trace;
@@ -53,7 +53,7 @@ void LinearElastic::integrate(Batch& b) const
         return;
     }
 #pragma omp simd
-    for (int c = 0; c < lanes; ++c) {
+    for (int c = 0; c < b.width; ++c) {
         const double trace = b.strainIncrement[0][c] + b.strainIncrement[3][c] + b.strainIncrement[5][c];
         for (int k = 0; k < 6; ++k) b.stress[k][c] += 2.0 * mu_ * b.strainIncrement[k][c];
         b.stress[0][c] += lambda_ * trace;

@@ -23,7 +23,7 @@ public:
     double shearModulus() const override { return mu_; }
 
     void integrate(const Eigen::Matrix3d& strainIncrement, Eigen::Matrix3d& stress, InternalVariables q) const override;
-    void integrate(Batch& batch) const override;
+    void integrate(const Batch& batch) const override;
     std::string describe() const override;
 
 private:

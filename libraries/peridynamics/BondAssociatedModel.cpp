@@ -3,6 +3,8 @@
 #include "constitutive/HughesWinget.hpp"
 #include "core/Error.hpp"
 #include "peridynamics/InfluenceFunction.hpp"
+#include "peridynamics/kernels/PairProduct.hpp"
+#include "peridynamics/kernels/PlaneStrainStressUpdate.hpp"
 
 #include <Eigen/Dense>
 #include <omp.h>
@@ -17,6 +19,8 @@
 #include <unordered_map>
 
 namespace periSlide {
+
+using kernels::pairProductOfGroups;
 
 namespace {
 
@@ -35,67 +39,6 @@ inline Eigen::Matrix<double, Dim, Dim> firstPiolaKirchhoff(const Eigen::Matrix3d
         cof = J * F.inverse().transpose();
     }
     return sigma.template topLeftCorner<Dim, Dim>() * cof;
-}
-
-// Bit c set for the lanes c < count whose flag is set.
-std::uint32_t invertedLanes(const double* flag, int count)
-{
-    std::uint32_t mask = 0;
-    for (int c = 0; c < count; ++c)
-        if (flag[c] != 0.0) mask |= std::uint32_t{1} << c;
-    return mask;
-}
-
-// The stress components a plane-strain bond carries, of xx xy xz yy yz zz: sigma_xz = sigma_yz = 0.
-constexpr int inPlaneAndZz[4] = {0, 1, 3, 5};
-
-// One vector of 8 doubles (GCC vector extension: one AVX-512 register, or pieces of narrower
-// ones), for the pair products below.
-using LaneVector = double __attribute__((vector_size(8 * sizeof(double))));
-
-// out[h][ij][c] = sum over r < nRows, in the order of r, of rhs[ij * rhsStride + r] rows[r * rowStride + h * 8 + c]
-// (h < Groups, ij < Components): the product of a block of rows (pair weights, one row per family
-// member, the bonds across) with Components columns. The Groups x Components accumulators are
-// independent chains held in registers (16 in 2D with AVX-512), so that the FMA latency is hidden.
-template <int Groups, int Components>
-inline void pairProduct(const double* __restrict rows, int rowStride, const double* __restrict rhs, std::size_t rhsStride,
-                        int nRows, double (*out)[Components][8])
-{
-    LaneVector acc[Groups][Components] = {};
-    for (int r = 0; r < nRows; ++r) {
-        LaneVector weights[Groups];
-        for (int h = 0; h < Groups; ++h)
-            std::memcpy(&weights[h], rows + static_cast<std::size_t>(r) * rowStride + h * 8, sizeof(LaneVector));
-        // Held in registers: left to itself GCC folds the loads into the FMAs, one load per FMA
-        // (20 loads for 16 FMAs, more than the core's two vector loads a cycle can feed); the empty
-        // asm makes each weight vector a register value, loaded once for its Components FMAs.
-        // Measured: DP 1.59 -> 1.20 ms/step on one thread, 1.07 -> 0.92 on two. (AVX-512 only: a
-        // vector of 8 doubles is one register there; narrower targets keep the compiler's choice.)
-#if defined(__AVX512F__)
-        for (int h = 0; h < Groups; ++h) __asm__("" : "+v"(weights[h]));
-#endif
-        for (int ij = 0; ij < Components; ++ij) {
-            const double factor = rhs[ij * rhsStride + r];
-            for (int h = 0; h < Groups; ++h) acc[h][ij] += factor * weights[h];
-        }
-    }
-    for (int h = 0; h < Groups; ++h)
-        for (int ij = 0; ij < Components; ++ij) std::memcpy(out[h][ij], &acc[h][ij], sizeof(LaneVector));
-}
-
-// pairProduct<g, Components> for a run-time g <= Groups: the last pass of a family takes only the
-// vectors its bonds reach (rows are padded to one vector, not to a whole pass).
-template <int Groups, int Components>
-inline void pairProductOfGroups(int g, const double* __restrict rows, int rowStride, const double* __restrict rhs,
-                                std::size_t rhsStride, int nRows, double (*out)[Components][8])
-{
-    if constexpr (Groups > 1) {
-        if (g < Groups) {
-            pairProductOfGroups<Groups - 1, Components>(g, rows, rowStride, rhs, rhsStride, nRows, out);
-            return;
-        }
-    }
-    pairProduct<Groups, Components>(rows, rowStride, rhs, rhsStride, nRows, out);
 }
 
 } // namespace
@@ -491,7 +434,9 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
     if constexpr (Dim == 2) {
         if (update && variational) {
             for (int k = 0; k < n; k += stressLanes)
-                if (planeStrainBatch(o + k, std::min(stressLanes, n - k), Fnew + k, fs, state, ap + k, fs) != 0) inverted = true;
+                if (kernels::planeStrainBatch(*stressUpdate_, o + k, std::min(stressLanes, n - k), Fnew + k, fs, state, ap + k, fs,
+                                              t_.data()) != 0)
+                    inverted = true;
             forceStatesFromStress(A, block, ap, fs);
             return;
         }
@@ -558,11 +503,12 @@ void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, 
         // well, or 4 batches ahead, measured no faster.)
         const std::int64_t ahead = std::min<std::int64_t>(b + 2 * stressLanes, static_cast<std::int64_t>(state.stride) - stressLanes);
         for (int line = 0; line < stressLanes; line += 8) {
-            for (const int k : inPlaneAndZz) __builtin_prefetch(state.stress.data() + k * state.stride + ahead + line, 1, 3);
+            for (const int k : kernels::inPlaneAndZz) __builtin_prefetch(state.stress.data() + k * state.stride + ahead + line, 1, 3);
             for (int k = 0; k < Dim * Dim; ++k) __builtin_prefetch(state.F.data() + k * state.stride + ahead + line, 1, 3);
         }
-        const std::uint32_t inverted = planeStrainBatch(b, static_cast<int>(std::min<std::int64_t>(stressLanes, last - b)),
-                                                        Fnew + (b - first), chunkStride_, state, ap + (b - first), chunkStride_);
+        const std::uint32_t inverted =
+            kernels::planeStrainBatch(*stressUpdate_, b, static_cast<int>(std::min<std::int64_t>(stressLanes, last - b)),
+                                      Fnew + (b - first), chunkStride_, state, ap + (b - first), chunkStride_, t_.data());
         // The particles of the lanes that inverted (rare): the bond's owner.
         for (int c = 0; inverted != 0 && c < stressLanes; ++c) {
             if (!(inverted >> c & 1u)) continue;
@@ -572,160 +518,6 @@ void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, 
     }
     for (std::size_t A = A0; A < A1; ++A)
         if (live[A - A0]) forceStatesFromStress(A, pairBlockOf(A, scratch), ap + (families_.offsets[A] - first), chunkStride_);
-}
-
-template <int Dim>
-std::uint32_t BondAssociatedModel<Dim>::planeStrainBatch(std::int64_t b0, int count, const double* F, std::size_t fStride,
-                                                         BondState<Dim>& state, double* ap, std::size_t apStride) const
-{
-    const std::size_t st = state.stride;
-    if (count == stressLanes)
-        return planeStrainLanes(b0, count, F, fStride, state, ap, apStride, state.stress.data() + b0, state.F.data() + b0, st);
-    // A partial batch reads its own lanes only, through a copy: the lanes past `count` may be
-    // another thread's bonds, written meanwhile. (Rows 0-5 the stress, 6-9 F, as in the state.)
-    double own[10][stressLanes] = {};
-    for (const int k : inPlaneAndZz)
-        for (int c = 0; c < count; ++c) own[k][c] = state.stress[k * st + b0 + c];
-    for (int k = 0; k < 4; ++k)
-        for (int c = 0; c < count; ++c) own[6 + k][c] = state.F[k * st + b0 + c];
-    return planeStrainLanes(b0, count, F, fStride, state, ap, apStride, own[0], own[6], stressLanes);
-}
-
-template <int Dim>
-std::uint32_t BondAssociatedModel<Dim>::planeStrainLanes(std::int64_t b0, int count, const double* F, std::size_t fStride,
-                                                         BondState<Dim>& state, double* ap, std::size_t apStride,
-                                                         const double* stressIn, const double* fIn, std::size_t inStride) const
-{
-    // The Hughes-Winget update (eq. 37-46, as in constitutive/HughesWinget.hpp) and P = sigma cof F
-    // for `stressLanes` consecutive bonds at once, structure of arrays, so that it vectorises; then
-    // the material's batch update. Padding lanes compute garbage that is never stored in the state
-    // (only in ap's padding, which nothing reads).
-    ConstitutiveModel::Batch batch;
-    batch.count = count;
-    batch.planeStrain = true; // its out-of-plane rows neither filled nor read back (see below)
-    double Fn[4][stressLanes], Fo[4][stressLanes];
-    const std::size_t st = state.stride;
-    // Lanes that are updated: intact bonds (not padding, not broken). A double
-    // flag (1 or 0), so that the selects below compare values as wide as the data and vectorise.
-    // The common case, all bonds intact, from 8-byte reads of the flags and one vector fill
-    // (flags written lane by lane and then read as a vector stall the load: store forwarding).
-    double live[stressLanes];
-    std::uint64_t flags[stressLanes / 8] = {};
-    if (count == stressLanes) std::memcpy(flags, state.intact.data() + b0, sizeof flags);
-    bool allLive = true;
-    for (const std::uint64_t eight : flags) allLive = allLive && eight == 0x0101010101010101ull;
-    if (allLive) {
-#pragma omp simd
-        for (int c = 0; c < stressLanes; ++c) live[c] = 1.0;
-    } else {
-        for (int c = 0; c < stressLanes; ++c) live[c] = c < count && state.intact[b0 + c] ? 1.0 : 0.0;
-    }
-    // Structure of arrays: lanes past `count` read the next bonds (or the padding), never stored in
-    // the state.
-    // The out-of-plane shears sigma_xz, sigma_yz are zero in plane strain (they start at zero, and
-    // with zero xz, yz strain increments and a rotation about z no update makes them anything
-    // else): neither read nor written here, which saves a sixth of the state's traffic, nor in the
-    // batch (a plane-strain Batch: the material takes them, and the xz, yz, zz strain increments, as
-    // zero without their rows).
-    // (Whole rows copied with memcpy: a loop of 16 here was peeled for alignment into scalar moves.)
-    for (const int k : inPlaneAndZz) std::memcpy(batch.stress[k], stressIn + k * inStride, sizeof batch.stress[k]);
-    // F(i, j) at (i * 2 + j) * stride: xx, xy, yx, yy; Fo/Fn use the order xx, yx, xy, yy (the new
-    // F is (i * 2 + j) like the state). Lanes that are not live get F = I before and after: a zero
-    // increment, so that the material computes something finite there.
-    static constexpr int fromSoA[4] = {0, 2, 1, 3};
-    for (int k = 0; k < 4; ++k) {
-        const double* f = fIn + fromSoA[k] * inStride;
-        const double identity = (k == 0 || k == 3) ? 1.0 : 0.0;
-#pragma omp simd
-        for (int c = 0; c < stressLanes; ++c) {
-            const double old = f[c], current = F[fromSoA[k] * fStride + c]; // loaded unconditionally: a select, not a branch
-            Fo[k][c] = live[c] != 0.0 ? old : identity;
-            Fn[k][c] = live[c] != 0.0 ? current : identity;
-        }
-    }
-    // The internal variables: the state's own rows where all lanes are intact bonds. Otherwise a
-    // copy, of which only the live lanes go back: a broken bond's variables must not change, and
-    // the lanes past `count` are the next particle's bonds (perhaps another thread's), here a copy
-    // of the first lane's state (the material reads and writes all lanes).
-    const int nq = state.nInternal;
-    double qCopy[maxInternalVariables * stressLanes];
-    batch.qStride = nq > 0 ? st : 0;
-    batch.q = nq > 0 ? state.internal.data() + b0 : nullptr;
-    if (!allLive && nq > 0) {
-        for (int k = 0; k < nq; ++k)
-            for (int c = 0; c < stressLanes; ++c) qCopy[k * stressLanes + c] = state.internal[k * st + b0 + (c < count ? c : 0)];
-        batch.q = qCopy;
-        batch.qStride = stressLanes;
-    }
-    int bad = 0;
-    double badLane[stressLanes]; // det F <= 0 (the live lanes' F; the others have F = I)
-#pragma omp simd reduction(| : bad)
-    for (int c = 0; c < stressLanes; ++c) {
-        const double fxx = Fn[0][c], fyx = Fn[1][c], fxy = Fn[2][c], fyy = Fn[3][c];
-        const double Cxx = fxx - Fo[0][c], Cyx = fyx - Fo[1][c], Cxy = fxy - Fo[2][c], Cyy = fyy - Fo[3][c]; // eq. 39
-        const double mxx = 0.5 * (fxx + Fo[0][c]), myx = 0.5 * (fyx + Fo[1][c]), mxy = 0.5 * (fxy + Fo[2][c]),
-                     myy = 0.5 * (fyy + Fo[3][c]);                  // eq. 37-38
-        // G = C F_mid^-1 = H / det with H = C adj(F_mid) (eq. 40), and w = h / det with
-        // h = (H_xy - H_yx) / 2 (eq. 42); then cos = 1 - (h^2/2) / s and sin = h det / s with
-        // s = det^2 + h^2/4 (eq. 46). The two quotients, 1 / det and 1 / s, from one division
-        // (they were two dependent ones, whose latency the batch waited on). Without motion
-        // (C = 0) the rotation is exactly the identity and the increment exactly zero.
-        const double det = mxx * myy - mxy * myx;
-        const double Hxx = Cxx * myy - Cxy * myx, Hxy = Cxy * mxx - Cxx * mxy;
-        const double Hyx = Cyx * myy - Cyy * myx, Hyy = Cyy * mxx - Cyx * mxy;
-        const double h = 0.5 * (Hxy - Hyx);
-        const double quarterH2 = 0.25 * h * h, det2 = det * det;
-        const double sum = det2 + quarterH2;
-        const double q = 1.0 / (det * sum);
-        const double r = sum * q; // 1 / det
-        batch.strainIncrement[0][c] = Hxx * r;                        // eq. 41 (xz, yz, zz: zero)
-        batch.strainIncrement[1][c] = 0.5 * (Hxy + Hyx) * r;
-        batch.strainIncrement[3][c] = Hyy * r;
-        const double cs = 1.0 - 2.0 * quarterH2 * (det * q), sn = h * det2 * q; // eq. 46
-        const double sxx = batch.stress[0][c], sxy = batch.stress[1][c], syy = batch.stress[3][c];
-        batch.stress[0][c] = cs * cs * sxx + 2 * cs * sn * sxy + sn * sn * syy; // eq. 45 (zz unchanged; xz, yz zero)
-        batch.stress[3][c] = sn * sn * sxx - 2 * cs * sn * sxy + cs * cs * syy;
-        batch.stress[1][c] = (cs * cs - sn * sn) * sxy + cs * sn * (syy - sxx);
-        badLane[c] = (fxx * fyy - fxy * fyx > 0) ? 0.0 : 1.0;
-        bad |= badLane[c] != 0.0 ? 1 : 0;
-    }
-    stressUpdate_->integrate(batch);                                      // eq. 43-44
-    // P = sigma cof(F) (in-plane block); zero where not live. (The energy share alpha enters in
-    // forceStatesFromStress, from the pair block: read here it was one more per-bond row streamed
-    // from memory.)
-    double P[4][stressLanes];
-#pragma omp simd
-    for (int c = 0; c < stressLanes; ++c) {
-        const double fxx = Fn[0][c], fyx = Fn[1][c], fxy = Fn[2][c], fyy = Fn[3][c];
-        const bool isLive = live[c] != 0.0;
-        const double sxx = batch.stress[0][c], sxy = batch.stress[1][c], syy = batch.stress[3][c];
-        P[0][c] = isLive ? sxx * fyy - sxy * fxy : 0.0;  // P_xx
-        P[1][c] = isLive ? -sxx * fyx + sxy * fxx : 0.0; // P_xy
-        P[2][c] = isLive ? sxy * fyy - syy * fxy : 0.0;  // P_yx
-        P[3][c] = isLive ? -sxy * fyx + syy * fxx : 0.0; // P_yy
-    }
-    // All lanes, padding too: the callers' rows have room for a whole batch past their bonds, and
-    // nothing reads those lanes. (Storing `count` lanes became a call of memcpy per row, 4 a batch.)
-    for (int k = 0; k < 4; ++k)
-#pragma omp simd
-        for (int c = 0; c < stressLanes; ++c) ap[k * apStride + c] = P[k][c];
-    if (allLive) {
-        // Every lane stored: vector stores, no per-lane tests.
-        for (int k = 0; k < 4; ++k) std::memcpy(state.F.data() + fromSoA[k] * st + b0, Fn[k], sizeof Fn[k]);
-        for (const int k : inPlaneAndZz) std::memcpy(state.stress.data() + k * st + b0, batch.stress[k], sizeof batch.stress[k]);
-        return bad ? invertedLanes(badLane, count) : 0;
-    }
-    for (int c = 0; c < count; ++c) {
-        const std::int64_t b = b0 + c;
-        if (live[c] == 0.0) {
-            t_[b].setZero();
-            continue;
-        }
-        for (int k = 0; k < 4; ++k) state.F[fromSoA[k] * st + b] = Fn[k][c];
-        for (const int k : inPlaneAndZz) state.stress[k * st + b] = batch.stress[k][c];
-        for (int k = 0; k < nq; ++k) state.internal[k * st + b] = qCopy[k * stressLanes + c];
-    }
-    return bad ? invertedLanes(badLane, count) : 0;
 }
 
 template <int Dim> auto BondAssociatedModel<Dim>::forceDensity(std::size_t A) const -> Vec

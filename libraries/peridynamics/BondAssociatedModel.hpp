@@ -1,6 +1,10 @@
 #pragma once
 // The bond-associated correspondence model (sections 2.1-2.2), templated on the dimension
-// (2 = plane strain, 3 = 3D).
+// (2 = plane strain, 3 = 3D): the fast implementation (`implementation fast`, the default). This
+// file and its .cpp are the algorithm; the vectorised pieces are in kernels/ (the pair products,
+// the 2D stress update in batches), and the same equations written plainly, bond by bond, are
+// reference/ReferenceBondAssociatedModel (`implementation reference`), against which the tests
+// check this one (doc/implementation.md says where each equation lives).
 //
 // Reference configuration (computed once, contiguous, per particle A with n bonds):
 //   K_xi^-1 per bond, eq. 15 with the biased weights omega_xi(xi, xi') of eq. 12;
@@ -11,7 +15,8 @@
 //   the force-state vector m_xi with T<xi> = P_xi m_xi (eq. 10; see PeridynamicProperties for the
 //   normalisation).
 // Time loop (computeForces): F_xi at the new positions, the Hughes-Winget stress update of every
-// bond from F_n to F_n+1 (constitutive/HughesWinget.hpp), P = J sigma F^-T, and the force states:
+// bond from F_n to F_n+1 (constitutive/HughesWinget.hpp; in 2D with the variational force state
+// kernels/PlaneStrainStressUpdate.hpp), P = J sigma F^-T, and the force states:
 //  - variational (default): the forces are minus the gradient of the stored energy
 //    sum_A V_A sum_xi alpha_xi W(F_xi) (alpha_xi = V_xi / sum V, work conjugate P_xi : dF_xi), so
 //    t_A<xi'> = V_A sum_xi alpha_xi P_xi dF_xi/dY<xi'> = V_A [sum_xi W(xi, xi') alpha_xi P_xi K_xi^-1] xi'
@@ -35,6 +40,8 @@
 #include "peridynamics/CorrespondenceModelBase.hpp"
 #include "peridynamics/PerThreadScratch.hpp"
 #include "peridynamics/PeridynamicProperties.hpp"
+#include "peridynamics/kernels/PairProduct.hpp"
+#include "peridynamics/kernels/PlaneStrainStressUpdate.hpp"
 
 #include <Eigen/Core>
 
@@ -104,21 +111,13 @@ public:
 private:
     using Base::material_, Base::stressUpdate_, Base::properties_, Base::X_, Base::volume_, Base::families_, Base::bondVolume_,
         Base::influence_, Base::maxFamily_, Base::gatherForces;
-    static constexpr int lanes = 8; // doubles of one vector of the pair products
-    // Bonds updated together by the stress update (16: two vectors, two independent chains of
-    // divisions, whose latency one alone leaves exposed).
-    static constexpr int stressLanes = ConstitutiveModel::lanes;
-    static_assert(stressLanes <= 32, "planeStrainLanes returns its inverted lanes as 32 bits");
-    // Bonds per pass of the two pair-block products, in vectors of `lanes`: where the CPU has 32
-    // vector registers (AVX-512), groups * Dim^2 independent accumulators (16 in 2D, 18 in 3D)
-    // keep both FMA units busy; with 16 registers one vector, as more would spill.
-#if defined(__AVX512F__)
-    static constexpr int groups = Dim == 2 ? 4 : 2;
-#else
-    static constexpr int groups = 1;
-#endif
+    // The widths of the fast kernels (kernels/): bonds per vector of the pair products, vectors
+    // per pass, and bonds per stress batch.
+    static constexpr int lanes = kernels::pairLanes;
+    static constexpr int groups = kernels::pairGroups<Dim>;
     static constexpr int passLanes = groups * lanes;
-    static constexpr int maxInternalVariables = 16; // per bond, for the copies of partial and broken batches
+    static constexpr int stressLanes = kernels::stressLanes;
+    static constexpr int maxInternalVariables = kernels::maxInternalVariables;
     // Rows padded to whole vectors (a pass takes as many of them as it reaches, up to `groups`).
     static int padded(int n) { return (n + lanes - 1) / lanes * lanes; }
     void computeShapeTensors(std::size_t A, const std::vector<std::uint8_t>& intact);
@@ -144,18 +143,6 @@ private:
     // The particles A0..A1 (at most chunkParticles) of a 2D variational update, their bonds' stress
     // update in one flat sweep; sets invertedFlag_ of them.
     void planeStrainChunk(std::size_t A0, std::size_t A1, const std::vector<Vec>& x, BondState<Dim>& state, double* scratch);
-    // The Hughes-Winget and material update of the bonds b0..b0+count (count <= stressLanes) from their new
-    // F at F[ij * fStride + c], P into ap[ij * apStride + c] (all stressLanes lanes of each
-    // row: the rows need room for them); returns the lanes (bit c: bond
-    // b0 + c) of intact bonds with det F_xi <= 0.
-    std::uint32_t planeStrainBatch(std::int64_t b0, int count, const double* F, std::size_t fStride, BondState<Dim>& state,
-                                   double* ap, std::size_t apStride) const;
-    // The update itself, with the batch's stress and F before it in rows inStride apart at stressIn
-    // (xx xy xz yy yz zz) and fIn (as the state's F): the state's own rows for a full batch, a copy
-    // of its lanes for a partial one (planeStrainBatch).
-    std::uint32_t planeStrainLanes(std::int64_t b0, int count, const double* F, std::size_t fStride, BondState<Dim>& state,
-                                   double* ap, std::size_t apStride, const double* stressIn, const double* fIn,
-                                   std::size_t inStride) const;
     // Computes F_xi (and with `update` the stresses) and the force states; collects the particles
     // with an inverted bond into invertedParticles_.
     void runKernel(const std::vector<Vec>& x, BondState<Dim>& state, bool update);

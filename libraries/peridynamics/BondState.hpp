@@ -10,6 +10,11 @@
 
 namespace periSlide {
 
+/// Room past the last bond in every row of the state (stride >= nBonds + bondRowPadding), so that
+/// the fast kernel's stress batches (kernels/PlaneStrainStressUpdate.hpp) load and store whole
+/// batches of lanes.
+constexpr int bondRowPadding = 16;
+
 /// The per-bond state: Cauchy stress (plane strain keeps zz), the model's internal variables, the
 /// deformation gradient of the last step and the intact flag. Stress, F and the internal variables
 /// are stored component by component (structure of arrays, `stride` >= nBonds + lanes apart) so

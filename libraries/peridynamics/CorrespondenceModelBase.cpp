@@ -22,7 +22,7 @@ template <int Dim> BondState<Dim> CorrespondenceModelBase<Dim>::initialState() c
     const std::size_t nb = nBonds();
     s.nInternal = material_.nInternalVariables();
     s.nBonds = nb;
-    s.stride = nb + ConstitutiveModel::lanes; // room for a full vector of lanes past the last bond
+    s.stride = nb + bondRowPadding; // room for a whole batch of lanes past the last bond
     s.stress.assign(6 * s.stride, 0.0);
     s.internal.assign(static_cast<std::size_t>(s.nInternal) * s.stride, 0.0);
     // (The padding past the last bond too, defensively: no batch reads it, but every value there

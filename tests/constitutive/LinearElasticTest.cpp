@@ -70,17 +70,17 @@ TEST(HughesWinget, FiniteRotationInStepsIsExact)
 TEST(LinearElastic, BatchEqualsBondByBond)
 {
     LinearElastic m(2000, 1e7, 0.3);
-    ConstitutiveModel::Batch batch;
-    batch.count = ConstitutiveModel::lanes;
+    BatchArrays<16> batch; // (any width: the kernel's choice)
+    batch.count = 16;
     for (int c = 0; c < batch.count; ++c)
         for (int k = 0; k < 6; ++k) {
             batch.strainIncrement[k][c] = 1e-5 * std::sin(1.0 + c + 7 * k);
             batch.stress[k][c] = 1e4 * std::cos(2.0 + 3 * c + k);
         }
-    ConstitutiveModel::Batch reference = batch;
-    m.integrate(batch);
+    BatchArrays<16> reference = batch;
+    m.integrate(batch.view());
     // The base class's generic batch loops over the per-bond update: compare with it.
-    m.ConstitutiveModel::integrate(reference);
+    m.ConstitutiveModel::integrate(reference.view());
     for (int c = 0; c < batch.count; ++c)
         for (int k = 0; k < 6; ++k) EXPECT_NEAR(batch.stress[k][c], reference.stress[k][c], 1e-9 * 1e4);
 }
@@ -95,8 +95,8 @@ TEST(LinearElastic, PlaneStrainBatchFollowsHookeWithoutTheOutOfPlaneRows)
     const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
     const LinearElastic m(2000, E, nu);
     const double nan = std::numeric_limits<double>::quiet_NaN(), sentinel = 1234.5678;
-    ConstitutiveModel::Batch batch;
-    batch.count = ConstitutiveModel::lanes;
+    BatchArrays<16> batch; // (any width: the kernel's choice)
+    batch.count = 16;
     batch.planeStrain = true;
     for (int c = 0; c < batch.count; ++c)
         for (int k = 0; k < 6; ++k) {
@@ -104,10 +104,10 @@ TEST(LinearElastic, PlaneStrainBatchFollowsHookeWithoutTheOutOfPlaneRows)
             batch.strainIncrement[k][c] = outOfPlane || k == 5 ? nan : 1e-5 * std::sin(1.0 + c + 7 * k);
             batch.stress[k][c] = outOfPlane ? sentinel : 1e4 * std::cos(2.0 + 3 * c + k);
         }
-    ConstitutiveModel::Batch generic = batch;
-    const ConstitutiveModel::Batch before = batch;
-    m.integrate(batch);
-    m.ConstitutiveModel::integrate(generic); // the base class's bond-by-bond batch
+    BatchArrays<16> generic = batch;
+    const BatchArrays<16> before = batch;
+    m.integrate(batch.view());
+    m.ConstitutiveModel::integrate(generic.view()); // the base class's bond-by-bond batch
     for (const auto* b : {&batch, &generic})
         for (int c = 0; c < batch.count; ++c) {
             const double exx = before.strainIncrement[0][c], exy = before.strainIncrement[1][c], eyy = before.strainIncrement[3][c];

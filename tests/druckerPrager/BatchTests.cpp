@@ -34,7 +34,7 @@ using namespace periSlide::test;
 
 namespace {
 
-constexpr int L = ConstitutiveModel::lanes;
+constexpr int L = DruckerPrager::batchBlock; // one block of the batched update
 constexpr int row[6] = {0, 0, 0, 1, 1, 2}, col[6] = {0, 1, 2, 1, 2, 2};
 
 struct NamedModel {
@@ -154,7 +154,7 @@ void checkBatch(const DruckerPrager& m, bool hardening, std::vector<LaneInput> i
 {
     const int count = static_cast<int>(in.size());
     const int nq = m.nInternalVariables();
-    ConstitutiveModel::Batch batch;
+    BatchArrays<L> batch;
     batch.count = count;
     batch.planeStrain = planeStrainBatch;
     std::vector<std::vector<double>> qRef(count);
@@ -178,7 +178,7 @@ void checkBatch(const DruckerPrager& m, bool hardening, std::vector<LaneInput> i
     batch.qStride = stride;
     for (int l = 0; l < count; ++l) qRef[l] = in[l].q;
 
-    m.integrate(batch);
+    m.integrate(batch.view());
 
     const double twoMu = 2.0 * m.shearModulus();
     for (int l = 0; l < count; ++l) {
@@ -271,7 +271,7 @@ TEST(DruckerPragerBatch, PathsOfManyStepsStayWithTheScalarUpdate)
     std::uniform_real_distribution<double> u(-1, 1);
     for (const auto& nm : models()) {
         const DruckerPrager m(nm.parameters);
-        ConstitutiveModel::Batch batch;
+        BatchArrays<L> batch;
         batch.count = L;
         const int nq = m.nInternalVariables();
         std::vector<std::vector<double>> qRef(L, freshState(m));
@@ -296,7 +296,7 @@ TEST(DruckerPragerBatch, PathsOfManyStepsStayWithTheScalarUpdate)
                 m.integrate(de, ref[l], qRef[l].data());
                 plasticSteps += (ref[l] - trial).norm() > 1e-6 * trial.norm() ? 1 : 0; // returned (cone, apex or cut-off)
             }
-            m.integrate(batch);
+            m.integrate(batch.view());
         }
         EXPECT_GT(plasticSteps, 8 * 400 / 10) << nm.name << ": the paths should yield in a tenth of the steps at least";
         for (int l = 0; l < L; ++l) {
@@ -314,5 +314,56 @@ TEST(DruckerPragerBatch, PathsOfManyStepsStayWithTheScalarUpdate)
                 }
             }
         }
+    }
+}
+
+TEST(DruckerPragerBatch, AnyBatchWidthIsTheKernelsChoice)
+{
+    // The batch width is the caller's: 32 lanes (27 of them bonds) give exactly what the same
+    // bonds give in blocks of 16 (16 + 11), and a width that is not a multiple of 16 (24) goes
+    // through the scalar update, bit for bit.
+    const DruckerPrager m(soilParameters(5e3, 15, 0, -1));
+    std::mt19937 rng(3);
+    const int count = 27, nq = m.nInternalVariables();
+    std::vector<LaneInput> in;
+    for (int l = 0; l < count; ++l) in.push_back(randomLane(m, static_cast<Kind>(l % 4), l % 2 == 0, rng));
+    auto fill = [&](auto& batch, int first, int n, std::vector<double>& q, std::size_t stride) {
+        batch.count = n;
+        q.assign(nq * stride, 0.0);
+        for (int l = 0; l < static_cast<int>(stride); ++l) {
+            const LaneInput& lane = in[first + std::min(l, n - 1)]; // lanes past n: a copy of a bond's state
+            for (int k = 0; k < 6; ++k) {
+                batch.stress[k][l] = lane.stress(row[k], col[k]);
+                batch.strainIncrement[k][l] = lane.strain(row[k], col[k]);
+            }
+            for (int i = 0; i < nq; ++i) q[i * stride + l] = lane.q[i];
+        }
+        batch.q = q.data();
+        batch.qStride = stride;
+    };
+    BatchArrays<32> wide;
+    BatchArrays<16> first, second;
+    BatchArrays<24> odd;
+    std::vector<double> qWide, qFirst, qSecond, qOdd;
+    fill(wide, 0, count, qWide, 32);
+    fill(first, 0, 16, qFirst, 16);
+    fill(second, 16, count - 16, qSecond, 16);
+    fill(odd, 0, 24, qOdd, 24);
+    m.integrate(wide.view());
+    m.integrate(first.view());
+    m.integrate(second.view());
+    m.integrate(odd.view());
+    for (int l = 0; l < count; ++l) {
+        const auto& block = l < 16 ? first : second;
+        const std::vector<double>& qBlock = l < 16 ? qFirst : qSecond;
+        const int c = l % 16;
+        for (int k = 0; k < 6; ++k) EXPECT_EQ(wide.stress[k][l], block.stress[k][c]) << "lane " << l << ", row " << k;
+        for (int i = 0; i < nq; ++i) EXPECT_EQ(qWide[i * 32 + l], qBlock[i * 16 + c]) << "lane " << l << ", variable " << i;
+        if (l >= 24) continue;
+        Eigen::Matrix3d sigma = in[l].stress;
+        std::vector<double> q = in[l].q;
+        m.integrate(in[l].strain, sigma, q.data());
+        for (int k = 0; k < 6; ++k) EXPECT_EQ(odd.stress[k][l], 0.5 * (sigma(row[k], col[k]) + sigma(col[k], row[k]))) << "lane " << l;
+        for (int i = 0; i < nq; ++i) EXPECT_EQ(qOdd[i * 24 + l], q[i]) << "lane " << l << ", variable " << i;
     }
 }

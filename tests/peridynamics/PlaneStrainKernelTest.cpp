@@ -1,4 +1,4 @@
-// The vectorised plane-strain kernel (BondAssociatedModel::planeStrainLanes, used with the default
+// The vectorised plane-strain kernel (kernels/PlaneStrainStressUpdate.hpp, used with the default
 // variational force state) writes out the Hughes-Winget update (eq. 37-46) by hand; the bondStress
 // force state integrates each bond with constitutive/HughesWinget.hpp instead. The stress update
 // does not depend on the force state, so over a few steps of a large non-affine motion (rotation
