@@ -2,6 +2,7 @@
 
 #include "peridynamics/BondAssociatedModel.hpp"
 #include "peridynamics/ClassicCorrespondenceModel.hpp"
+#include "peridynamics/reference/ReferenceBondAssociatedModel.hpp"
 
 #include "core/Error.hpp"
 
@@ -13,6 +14,8 @@ std::unique_ptr<PeridynamicModel<Dim>> makePeridynamicModel(const ParticleCloud&
 {
     if (properties.formulation == PeridynamicProperties::Formulation::correspondence)
         return std::make_unique<ClassicCorrespondenceModel<Dim>>(cloud, properties, material);
+    if (properties.implementation == PeridynamicProperties::Implementation::reference)
+        return std::make_unique<ReferenceBondAssociatedModel<Dim>>(cloud, properties, material);
     return std::make_unique<BondAssociatedModel<Dim>>(cloud, properties, material);
 }
 

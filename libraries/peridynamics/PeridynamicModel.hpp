@@ -3,7 +3,9 @@
 // step's force states (updateBonds) and the force density gathered per particle (forceDensity),
 // and the per-particle output. Two models implement it, chosen by `formulation` in
 // constant/peridynamicProperties (makePeridynamicModel):
-//   bondAssociated  BondAssociatedModel: one F per bond (eq. 12-15), the default;
+//   bondAssociated  BondAssociatedModel: one F per bond (eq. 12-15), the default; with
+//                   `implementation reference` ReferenceBondAssociatedModel instead, the same
+//                   physics written plainly bond by bond (peridynamics/reference/);
 //   correspondence  ClassicCorrespondenceModel: one F per particle (eq. 5-7) with a zero-energy
 //                   stabilisation chosen by name (CorrespondenceStabilisation).
 // The solver calls through this interface (one virtual call per particle and step, no change of

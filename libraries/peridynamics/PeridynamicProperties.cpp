@@ -40,6 +40,10 @@ PeridynamicProperties PeridynamicProperties::read(const Dictionary& d, double dx
     } else if (d.found("stabilisation")) {
         throw InputError(d.entry("stabilisation").where, "'stabilisation' applies to formulation correspondence only");
     }
+    if (d.found("implementation") && p.formulation != Formulation::bondAssociated)
+        throw InputError(d.entry("implementation").where, "'implementation' applies to formulation bondAssociated only");
+    p.implementation = d.getWordOrDefault("implementation", "fast", {"fast", "reference"}) == "reference" ? Implementation::reference
+                                                                                                         : Implementation::fast;
     p.influenceFunction = d.getWordOrDefault("influenceFunction", "constant", InfluenceFunction::names());
     p.forceState = d.getWordOrDefault("forceState", "variational", {"variational", "bondStress"}) == "bondStress"
                        ? ForceState::bondStress
@@ -48,6 +52,9 @@ PeridynamicProperties PeridynamicProperties::read(const Dictionary& d, double dx
     p.normalisation = n == "none" ? Normalisation::none : n == "horizonVolumeRatio" ? Normalisation::horizonVolumeRatio
                                                                                      : Normalisation::consistent;
     p.volumeCorrection = d.getOrDefault<bool>("volumeCorrection", false);
+    if (p.implementation == Implementation::reference)
+        for (const char* key : {"pairStorage", "pairStorageLimit"})
+            if (d.found(key)) throw InputError(d.entry(key).where, std::string("'") + key + "' applies to implementation fast only");
     const auto s = d.getWordOrDefault("pairStorage", "auto", {"auto", "precomputed", "onTheFly"});
     p.pairStorage = s == "precomputed" ? PairStorage::precomputed : s == "onTheFly" ? PairStorage::onTheFly
                                                                                      : PairStorage::automatic;
@@ -72,6 +79,7 @@ std::string PeridynamicProperties::describe() const
     }
     else os << ", stabilisation " << stabilisation << (stabilisation == "none" ? " (zero-energy modes uncontrolled)" : ", coefficient " + formatNumber(stabilisationCoefficient));
     if (volumeCorrection) os << ", partial-volume correction";
+    if (implementation == Implementation::reference) os << ", reference implementation";
     return os.str();
 }
 

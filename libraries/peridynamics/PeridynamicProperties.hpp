@@ -4,13 +4,15 @@
 //     m1              3;            // eq. 12 length bias
 //     m2              3;            // eq. 12 angular bias
 //     formulation     bondAssociated;   // bondAssociated (section 2.2) | correspondence (one F per particle, eq. 5-7)
+//     implementation  fast;         // bondAssociated only: fast (the vectorised kernels, default) | reference
+//                                   // (the plain per-bond code of peridynamics/reference/: same physics, slower)
 //     stabilisation   { type silling2017; coefficient 0.1; }  // correspondence only, required there:
 //                                   // none | silling2017 | breitenfeld2014 (CorrespondenceStabilisation.hpp)
 //     influenceFunction constant;   // constant | gaussian | inverseDistance
 //     forceState      variational;  // variational | bondStress (eq. 10 as printed; see BondAssociatedModel.hpp)
 //     forceStateNormalisation consistent;  // bondStress only: consistent | none | horizonVolumeRatio
 //     volumeCorrection false;       // partial volumes of neighbours cut by the horizon
-//     pairStorage     auto;         // precomputed | onTheFly | auto (precomputed below pairStorageLimit)
+//     pairStorage     auto;         // implementation fast only: precomputed | onTheFly | auto (precomputed below pairStorageLimit)
 //     pairStorageLimit 2048;        // MiB of pair blocks that auto keeps: the blocks of particles
 //                                   // rebuilt after bond failure beyond it are computed on the fly
 //
@@ -32,11 +34,14 @@ struct PeridynamicProperties {
     enum class Normalisation { consistent, none, horizonVolumeRatio };
     enum class PairStorage { automatic, precomputed, onTheFly };
     enum class ForceState { variational, bondStress };
+    /// How the bond-associated model is computed, not what: the same physics either way.
+    enum class Implementation { fast, reference };
 
     double horizon = 0;            // delta (m)
     double horizonFactor = 3;      // delta / dx
     double m1 = 3, m2 = 3;
     Formulation formulation = Formulation::bondAssociated;
+    Implementation implementation = Implementation::fast;
     std::string influenceFunction = "constant";
     ForceState forceState = ForceState::variational;
     Normalisation normalisation = Normalisation::consistent;
