@@ -16,6 +16,7 @@
 // checked by the last test, which perturbs m1 by 1e-6).
 
 #include "Lattice.hpp"
+#include "PropertiesError.hpp"
 
 #include "constitutive/DruckerPrager.hpp"
 #include "constitutive/VonMises.hpp"
@@ -236,4 +237,18 @@ TEST(ReferenceImplementation, WholeRunGivesTheSameDisplacements)
     EXPECT_GT(broken[1], 100u);
     EXPECT_EQ(broken[0], broken[1]);
     EXPECT_LT(worst, 1e-10 * scale);
+}
+
+TEST(ReferenceImplementation, ImplementationKeyIsCheckedWhereItApplies)
+{
+    using test::peridynamicPropertiesError;
+    EXPECT_EQ(peridynamicPropertiesError("implementation reference;"), "");
+    EXPECT_EQ(peridynamicPropertiesError("implementation fast; pairStorage precomputed;"), "");
+    EXPECT_NE(peridynamicPropertiesError("implementation slow;").find("implementation"), std::string::npos);
+    const std::string storage = peridynamicPropertiesError("implementation reference; pairStorage precomputed;");
+    EXPECT_NE(storage.find("constant/peridynamicProperties:1"), std::string::npos) << storage;
+    EXPECT_NE(storage.find("implementation fast only"), std::string::npos) << storage;
+    const std::string classic = peridynamicPropertiesError(
+        "formulation correspondence; stabilisation { type silling2017; coefficient 0.1; } implementation reference;");
+    EXPECT_NE(classic.find("bondAssociated only"), std::string::npos) << classic;
 }
