@@ -1,5 +1,12 @@
 #pragma once
-// Where a motion comes from, as a dictionary says it: a record file or a synthetic model.
+// Where a motion comes from, as a dictionary says it, chosen by name (`motion` of
+// prepareGroundMotionDict, and its sub-dictionary of that name): a record file, a synthetic model,
+// a harmonic motion, or any other registered source. A new source is one new .cpp file with
+//
+//     const bool registered = GroundMotionSourceRegistry::add("name", "one line",
+//         [](const Dictionary& d, const std::filesystem::path& caseDir) { return std::make_unique<MySource>(d, caseDir); });
+//
+// (the dictionary outlives the source; the file formats of `record` are RecordFormats, RecordFormat.hpp).
 //
 //     record                                   synthetic
 //     {                                        {
@@ -21,6 +28,7 @@
 // uniformly from it, reproducibly (e.g. frequency (0.3 1.2) for a suite of pulses of varied period).
 
 #include "core/Error.hpp"
+#include "core/Registry.hpp"
 #include "groundMotion/GroundMotionRecord.hpp"
 
 #include <cstdint>
@@ -40,6 +48,22 @@ struct LoadedMotion {
     std::filesystem::path orientationPartner; // the other horizontal component, when given
     SourceLocation orientationPartnerWhere;   // where the dictionary gave it
 };
+
+/// One source of a motion, built from its dictionary.
+class GroundMotionSource {
+public:
+    virtual ~GroundMotionSource() = default;
+    /// The motion; `seed` replaces the dictionary's seed where the source draws one (suites).
+    virtual LoadedMotion load(std::optional<std::uint64_t> seed = std::nullopt) const = 0;
+};
+
+/// Sources by name: (the source's dictionary, the folder relative file names are taken from).
+using GroundMotionSourceRegistry = Registry<GroundMotionSource, const Dictionary&, const std::filesystem::path&>;
+extern template class Registry<GroundMotionSource, const Dictionary&, const std::filesystem::path&>; // table in groundMotion
+
+/// The motion of source `source` (an unknown name is an InputError at `where` listing the known ones).
+LoadedMotion loadMotion(const std::string& source, const SourceLocation& where, const Dictionary& dict,
+                        const std::filesystem::path& baseDir, std::optional<std::uint64_t> seed = std::nullopt);
 
 /// A record file in the given (or guessed) format; `units` for the formats that need it.
 GroundMotionRecord readGroundMotionFile(const std::filesystem::path& file, const std::string& format = "auto",

@@ -1,5 +1,6 @@
 #include "groundMotion/GroundMotionSuite.hpp"
 
+#include "core/AtomicFile.hpp"
 #include "core/Dictionary.hpp"
 #include "groundMotion/Integration.hpp"
 
@@ -97,6 +98,24 @@ std::vector<SuiteMember> loadGroundMotionSuite(const Dictionary& s, const std::f
     }
     if (members.empty()) throw InputError(s.where(), "the suite has no members (records, recordFolder or synthetic groups)");
     return members;
+}
+
+void prepareGroundMotionSuite(std::vector<SuiteMember> members, const GroundMotionPreparer& preparer, const Case& c,
+                              std::ostream& log)
+{
+    const auto outRoot = c.postProcessing("groundMotion");
+    std::vector<std::string> lines{infoHeader()};
+    for (std::size_t i = 0; i < members.size(); ++i) {
+        const std::string name = members[i].motion.name;
+        log << "Member " << i + 1 << " of " << members.size() << ": " << name << '\n';
+        const PreparedGroundMotion p = preparer.prepare(std::move(members[i].motion));
+        lines.push_back(preparer.write(p, c.constant() / "groundMotions" / name, outRoot / name, log));
+        if (!members[i].note.empty()) lines.back() += " | " + members[i].note;
+    }
+    writeFileAtomically(outRoot / "suiteSummary", [&](std::ostream& os) {
+        for (const auto& l : lines) os << l << '\n';
+    });
+    log << "Wrote " << (outRoot / "suiteSummary").string() << " (" << members.size() << " members)\n";
 }
 
 } // namespace periSlide

@@ -15,7 +15,11 @@
 // (pulse-like for model pulse, non-pulse for stochastic, or any); `classMismatch` says what a
 // member of another class does: flag (the default: kept, with a note), skip, or replace (the next
 // unused seed instead; at most 10 x count seeds are tried). Records keep the class they have.
+// Prepared (prepareGroundMotion), member <name> goes to constant/groundMotions/<name> and
+// postProcessing/groundMotion/<name>/, with one line per member in postProcessing/groundMotion/suiteSummary.
 
+#include "core/Case.hpp"
+#include "groundMotion/GroundMotionPreparer.hpp"
 #include "groundMotion/GroundMotionSource.hpp"
 #include "groundMotion/PulseClassifier.hpp"
 
@@ -49,5 +53,11 @@ std::vector<std::filesystem::path> suiteRecordFiles(const Dictionary& suite, con
 /// need not do it twice). Prints a line per class mismatch to `log`. The caller checks for unused keys.
 std::vector<SuiteMember> loadGroundMotionSuite(const Dictionary& suite, const std::filesystem::path& root, std::ostream& log,
                                                bool classifyRecords = true);
+
+/// Prepare every member with `preparer`: its table into <case>/constant/groundMotions/<name>, its
+/// outputs into <case>/postProcessing/groundMotion/<name>/, and the members' info lines (a class
+/// mismatch noted) into postProcessing/groundMotion/suiteSummary; reported on `log`.
+void prepareGroundMotionSuite(std::vector<SuiteMember> members, const GroundMotionPreparer& preparer, const Case& c,
+                              std::ostream& log);
 
 } // namespace periSlide
