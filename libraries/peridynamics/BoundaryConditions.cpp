@@ -15,20 +15,11 @@ template <int Dim> BoundaryConditions<Dim>::BoundaryConditions(const Dictionary&
             throw InputError(d.entry("set").where, "no particle set '" + setName + "' in constant/particles (sets:" + there + ")");
         }
         const auto& particles = cloud.set(setName);
-        const std::string type = d.getWord("type", {"fixed", "roller", "velocity"});
+        const std::string type = d.get<std::string>("type");
+        const auto condition = BoundaryConditionRegistry<Dim>::create(type, d.entry("type").where, "boundary condition type", d);
+        add(particles, *condition);
         std::ostringstream os;
-        os << name << ": " << type << " on set " << setName << " (" << particles.size() << " particles)";
-        if (type == "fixed") addFixed(particles);
-        else if (type == "roller") {
-            Vec n = d.get<Vec>("normal");
-            if (n.norm() == 0) throw InputError(d.entry("normal").where, "the roller normal must not be zero");
-            addRoller(particles, n.normalized());
-            os << ", normal (" << n.normalized().transpose() << ")";
-        } else {
-            const Vec value = d.get<Vec>("value");
-            addVelocity(particles, value);
-            os << ", velocity (" << value.transpose() << ") m/s";
-        }
+        os << name << ": " << type << " on set " << setName << " (" << particles.size() << " particles)" << condition->detail();
         descriptions_.push_back(os.str());
     }
 }
@@ -48,6 +39,11 @@ template <int Dim> void BoundaryConditions<Dim>::add(const std::vector<label>& p
     }
 }
 
+template <int Dim> void BoundaryConditions<Dim>::add(const std::vector<label>& particles, const BoundaryCondition<Dim>& condition)
+{
+    add(particles, condition.projector(), condition.prescribedVelocity());
+}
+
 template <int Dim> void BoundaryConditions<Dim>::addFixed(const std::vector<label>& particles)
 {
     add(particles, Mat::Zero(), Vec::Zero());
@@ -61,6 +57,8 @@ template <int Dim> void BoundaryConditions<Dim>::addVelocity(const std::vector<l
     add(particles, Mat::Zero(), value);
 }
 
+template class Registry<BoundaryCondition<2>, const Dictionary&>;
+template class Registry<BoundaryCondition<3>, const Dictionary&>;
 template class BoundaryConditions<2>;
 template class BoundaryConditions<3>;
 

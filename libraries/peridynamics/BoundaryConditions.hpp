@@ -3,10 +3,13 @@
 //     base     { set base;     type fixed; }                  // v = 0
 //     leftSide { set leftSide; type roller; normal (1 0 0); } // v . n = 0
 //     piston   { set top;      type velocity; value (0 -0.1 0); } // v = value
+//     shaft    { set shaft;    type guided; direction (0 1 0); }  // v <- (v . e) e
+// The types are chosen by name (BoundaryCondition.hpp: a new one is one new file).
 // Each constrained particle gets v <- P v + v0 (P a projector); several conditions on one particle
 // compose (a fixed corner of a roller side stays fixed).
 
 #include "core/Dictionary.hpp"
+#include "peridynamics/BoundaryCondition.hpp"
 #include "particles/ParticleCloud.hpp"
 
 #include <Eigen/Core>
@@ -25,6 +28,8 @@ public:
     /// Read the boundaryConditions dictionary; sets are looked up in the cloud.
     BoundaryConditions(const Dictionary& dict, const ParticleCloud& cloud);
 
+    /// A condition of any type on `particles`.
+    void add(const std::vector<label>& particles, const BoundaryCondition<Dim>& condition);
     void addFixed(const std::vector<label>& particles);
     void addRoller(const std::vector<label>& particles, const Vec& normal);
     void addVelocity(const std::vector<label>& particles, const Vec& value);
