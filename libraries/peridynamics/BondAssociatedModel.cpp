@@ -890,4 +890,16 @@ template <int Dim> std::string BondAssociatedModel<Dim>::storageSummary() const
 template class BondAssociatedModel<2>;
 template class BondAssociatedModel<3>;
 
+namespace {
+template <int Dim>
+std::unique_ptr<PeridynamicModel<Dim>> makeBondAssociated(const ParticleCloud& cloud, const PeridynamicProperties& properties,
+                                                          const ConstitutiveModel& material)
+{
+    return std::make_unique<BondAssociatedModel<Dim>>(cloud, properties, material);
+}
+const std::string bondAssociatedSummary = "one deformation gradient per bond (section 2.2, eq. 12-15), the default";
+const bool registered2 = PeridynamicModelRegistry<2>::add("bondAssociated", bondAssociatedSummary, makeBondAssociated<2>);
+const bool registered3 = PeridynamicModelRegistry<3>::add("bondAssociated", bondAssociatedSummary, makeBondAssociated<3>);
+} // namespace
+
 } // namespace periSlide

@@ -167,4 +167,16 @@ template <int Dim> std::string ClassicCorrespondenceModel<Dim>::storageSummary()
 
 template class ClassicCorrespondenceModel<2>;
 template class ClassicCorrespondenceModel<3>;
+
+namespace {
+template <int Dim>
+std::unique_ptr<PeridynamicModel<Dim>> makeClassic(const ParticleCloud& cloud, const PeridynamicProperties& properties,
+                                                   const ConstitutiveModel& material)
+{
+    return std::make_unique<ClassicCorrespondenceModel<Dim>>(cloud, properties, material);
+}
+const std::string classicSummary = "one deformation gradient per particle (eq. 5-7) with a zero-energy stabilisation";
+const bool registered2 = PeridynamicModelRegistry<2>::add("correspondence", classicSummary, makeClassic<2>);
+const bool registered3 = PeridynamicModelRegistry<3>::add("correspondence", classicSummary, makeClassic<3>);
+} // namespace
 } // namespace periSlide

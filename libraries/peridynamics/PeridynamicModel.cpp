@@ -1,8 +1,5 @@
 #include "peridynamics/PeridynamicModel.hpp"
 
-#include "peridynamics/BondAssociatedModel.hpp"
-#include "peridynamics/ClassicCorrespondenceModel.hpp"
-
 #include "core/Error.hpp"
 
 namespace periSlide {
@@ -11,9 +8,8 @@ template <int Dim>
 std::unique_ptr<PeridynamicModel<Dim>> makePeridynamicModel(const ParticleCloud& cloud, const PeridynamicProperties& properties,
                                                             const ConstitutiveModel& material)
 {
-    if (properties.formulation == PeridynamicProperties::Formulation::correspondence)
-        return std::make_unique<ClassicCorrespondenceModel<Dim>>(cloud, properties, material);
-    return std::make_unique<BondAssociatedModel<Dim>>(cloud, properties, material);
+    return PeridynamicModelRegistry<Dim>::create(properties.formulation, properties.formulationWhere, "formulation", cloud,
+                                                 properties, material);
 }
 
 template <int Dim> std::pair<std::size_t, std::size_t> PeridynamicModel<Dim>::threadParticles(int thread, int nThreads) const
@@ -39,6 +35,8 @@ void PeridynamicModel<Dim>::recomputeForceStates(const std::vector<Vec>&, BondSt
     throw Error("this peridynamic formulation does not support bond or particle failure (use formulation bondAssociated)");
 }
 
+template class Registry<PeridynamicModel<2>, const ParticleCloud&, const PeridynamicProperties&, const ConstitutiveModel&>;
+template class Registry<PeridynamicModel<3>, const ParticleCloud&, const PeridynamicProperties&, const ConstitutiveModel&>;
 template class PeridynamicModel<2>;
 template class PeridynamicModel<3>;
 template std::unique_ptr<PeridynamicModel<2>> makePeridynamicModel<2>(const ParticleCloud&, const PeridynamicProperties&,

@@ -1,16 +1,20 @@
 #pragma once
 // What the explicit solver needs of a peridynamic model: the families, the per-bond state, one
 // step's force states (updateBonds) and the force density gathered per particle (forceDensity),
-// and the per-particle output. Two models implement it, chosen by `formulation` in
-// constant/peridynamicProperties (makePeridynamicModel):
+// and the per-particle output. Two models implement it, chosen by name, `formulation` in
+// constant/peridynamicProperties (makePeridynamicModel, PeridynamicModelRegistry):
 //   bondAssociated  BondAssociatedModel: one F per bond (eq. 12-15), the default;
 //   correspondence  ClassicCorrespondenceModel: one F per particle (eq. 5-7) with a zero-energy
 //                   stabilisation chosen by name (CorrespondenceStabilisation).
+// A new formulation is one new file (its class, or a registration beside it) with
+//     const bool registered2 = PeridynamicModelRegistry<2>::add("name", "one line", make<2>);   // and <3>
+// make<Dim>(cloud, properties, material) returning a std::unique_ptr<PeridynamicModel<Dim>>.
 // The solver calls through this interface (one virtual call per particle and step, no change of
 // any arithmetic), so the bond-associated path gives the same bits as when it was called directly.
 
 #include "constitutive/ConstitutiveModel.hpp"
 #include "core/Field.hpp"
+#include "core/Registry.hpp"
 #include "particles/ParticleCloud.hpp"
 #include "peridynamics/BondState.hpp"
 #include "peridynamics/Families.hpp"
@@ -91,7 +95,14 @@ public:
     virtual std::size_t nUniqueBlocks() const { return 0; }
 };
 
-/// The model of properties.formulation.
+/// The formulations by name (the tables in PeridynamicModel.cpp, so that one registered by another
+/// library or a test is seen by the solver).
+template <int Dim>
+using PeridynamicModelRegistry = Registry<PeridynamicModel<Dim>, const ParticleCloud&, const PeridynamicProperties&, const ConstitutiveModel&>;
+extern template class Registry<PeridynamicModel<2>, const ParticleCloud&, const PeridynamicProperties&, const ConstitutiveModel&>;
+extern template class Registry<PeridynamicModel<3>, const ParticleCloud&, const PeridynamicProperties&, const ConstitutiveModel&>;
+
+/// The model of properties.formulation; an unknown name is an InputError listing the known ones.
 template <int Dim>
 std::unique_ptr<PeridynamicModel<Dim>> makePeridynamicModel(const ParticleCloud& cloud, const PeridynamicProperties& properties,
                                                             const ConstitutiveModel& material);

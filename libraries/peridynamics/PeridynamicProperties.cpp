@@ -2,6 +2,7 @@
 
 #include "peridynamics/CorrespondenceStabilisation.hpp"
 #include "peridynamics/InfluenceFunction.hpp"
+#include "peridynamics/PeridynamicModel.hpp"
 
 #include <sstream>
 
@@ -24,9 +25,9 @@ PeridynamicProperties PeridynamicProperties::read(const Dictionary& d, double dx
                          "the horizon must be at least one lattice spacing (horizonFactor >= 1)");
     p.m1 = d.getOrDefault<double>("m1", 3.0);
     p.m2 = d.getOrDefault<double>("m2", 3.0);
-    const auto f = d.getWordOrDefault("formulation", "bondAssociated", {"bondAssociated", "correspondence"});
-    p.formulation = f == "correspondence" ? Formulation::correspondence : Formulation::bondAssociated;
-    if (p.formulation == Formulation::correspondence) {
+    p.formulation = d.getWordOrDefault("formulation", "bondAssociated", PeridynamicModelRegistry<2>::names());
+    if (d.found("formulation")) p.formulationWhere = d.entry("formulation").where;
+    if (p.formulation == "correspondence") {
         if (!d.found("stabilisation"))
             throw InputError(d.entry("formulation").where,
                              "formulation correspondence needs a zero-energy-mode stabilisation: add 'stabilisation { type "
@@ -62,15 +63,15 @@ PeridynamicProperties PeridynamicProperties::read(const Dictionary& d, double dx
 std::string PeridynamicProperties::describe() const
 {
     std::ostringstream os;
-    os << (formulation == Formulation::bondAssociated ? "bond-associated" : "classic correspondence")
+    os << (formulation == "bondAssociated" ? "bond-associated" : formulation == "correspondence" ? "classic correspondence" : formulation)
        << " NOSBPD, horizon " << horizon << " m (" << horizonFactor << " dx), influence function " << influenceFunction;
-    if (formulation == Formulation::bondAssociated) {
+    if (formulation == "bondAssociated") {
         os << ", m1 " << m1 << ", m2 " << m2 << ", force state ";
         if (forceState == ForceState::variational) os << "variational";
         else os << "bondStress (eq. 10), normalisation "
            << (normalisation == Normalisation::consistent ? "consistent" : normalisation == Normalisation::none ? "none" : "horizonVolumeRatio");
     }
-    else os << ", stabilisation " << stabilisation << (stabilisation == "none" ? " (zero-energy modes uncontrolled)" : ", coefficient " + formatNumber(stabilisationCoefficient));
+    else if (formulation == "correspondence") os << ", stabilisation " << stabilisation << (stabilisation == "none" ? " (zero-energy modes uncontrolled)" : ", coefficient " + formatNumber(stabilisationCoefficient));
     if (volumeCorrection) os << ", partial-volume correction";
     return os.str();
 }

@@ -3,7 +3,8 @@
 //     horizonFactor   3;            // delta = horizonFactor * dx  (or: horizon 1.5; in metres)
 //     m1              3;            // eq. 12 length bias
 //     m2              3;            // eq. 12 angular bias
-//     formulation     bondAssociated;   // bondAssociated (section 2.2) | correspondence (one F per particle, eq. 5-7)
+//     formulation     bondAssociated;   // bondAssociated (section 2.2) | correspondence (one F per particle, eq. 5-7),
+//                                   // or any other registered by name (PeridynamicModel.hpp)
 //     stabilisation   { type silling2017; coefficient 0.1; }  // correspondence only, required there:
 //                                   // none | silling2017 | breitenfeld2014 (CorrespondenceStabilisation.hpp)
 //     influenceFunction constant;   // constant | gaussian | inverseDistance
@@ -28,7 +29,6 @@
 namespace periSlide {
 
 struct PeridynamicProperties {
-    enum class Formulation { bondAssociated, correspondence };
     enum class Normalisation { consistent, none, horizonVolumeRatio };
     enum class PairStorage { automatic, precomputed, onTheFly };
     enum class ForceState { variational, bondStress };
@@ -36,7 +36,8 @@ struct PeridynamicProperties {
     double horizon = 0;            // delta (m)
     double horizonFactor = 3;      // delta / dx
     double m1 = 3, m2 = 3;
-    Formulation formulation = Formulation::bondAssociated;
+    std::string formulation = "bondAssociated"; // the PeridynamicModel by name (PeridynamicModelRegistry)
+    SourceLocation formulationWhere;            // where the dictionary gave it
     std::string influenceFunction = "constant";
     ForceState forceState = ForceState::variational;
     Normalisation normalisation = Normalisation::consistent;
