@@ -1,19 +1,20 @@
 #pragma once
-// The explicit NOSBPD solver: velocity Verlet with particle masses rho V, gravity and ground
-// motion as body forces, velocity constraints on particle sets, rigid-ground contact, short-range
-// contact between unbonded particles (optional, ShortRangeContact.hpp), stages, output of
-// per-particle fields and a bit-exact restart state. Templated on the dimension.
+// The explicit NOSBPD solver: velocity Verlet with particle masses rho V, gravity and the base
+// excitation as body forces, velocity constraints on particle sets, rigid-ground contact,
+// short-range contact between unbonded particles (optional, ShortRangeContact.hpp), stages, output
+// of per-particle fields and a bit-exact restart state. Templated on the dimension. Given its
+// model (PeridynamicProperties, the material) and its set-up (SolverSetup: gravity, constraints,
+// ground, excitation, contact, failure) as objects; run() takes the run control (SolverSettings).
+// In pieces: ExplicitSolver.cpp (set-up, the step, energies, time-step estimates),
+// ExplicitSolverRun.cpp (the time loop over the stages), ExplicitSolverOutput.cpp (the fields of
+// a write time; the write times' schedule and retention in WriteTimes), ExplicitSolverRestart.cpp.
 
 #include "core/Case.hpp"
 #include "core/TimeSeriesTable.hpp"
 #include "peridynamics/BondAssociatedModel.hpp"
 #include "peridynamics/PeridynamicModel.hpp"
-#include "peridynamics/BoundaryConditions.hpp"
-#include "peridynamics/MaterialFailure.hpp"
 #include "peridynamics/ParticlePropertyFields.hpp"
-#include "peridynamics/RigidGround.hpp"
-#include "peridynamics/ShortRangeContact.hpp"
-#include "peridynamics/SolverSettings.hpp"
+#include "peridynamics/SolverSetup.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -40,6 +41,11 @@ template <int Dim> struct SolverState {
     BondState<Dim> bonds;
 };
 
+/// FNV-1a over the bytes of the reference positions and volumes (ExplicitSolverRestart.cpp): the
+/// particles, in their order, that a restart state belongs to.
+template <int Dim>
+std::string referenceFingerprint(const std::vector<Eigen::Matrix<double, Dim, 1>>& X, const std::vector<double>& volume);
+
 /// The run ends "at rest" when its kinetic energy is below this fraction of its peak in the
 /// dynamic stages; above it, pdFoam's log warns that the slope is still moving. Not lower: an
 /// undamped elastic body rings on after the slide has stopped (the seismic slope keeps 4.7e-3 of
@@ -51,18 +57,21 @@ public:
     using Vec = Eigen::Matrix<double, Dim, 1>;
 
     ExplicitSolver(const ParticleCloud& cloud, const PeridynamicProperties& properties,
+                   std::unique_ptr<ConstitutiveModel> material, SolverSetup<Dim> setup);
+    /// With gravity only (no constraints, ground, excitation, contact or failure: setup() adds them).
+    ExplicitSolver(const ParticleCloud& cloud, const PeridynamicProperties& properties,
                    std::unique_ptr<ConstitutiveModel> material, const Vec& gravity);
 
     PeridynamicModel<Dim>& model() { return model_; }
     SolverState<Dim>& state() { return state_; }
     const SolverState<Dim>& state() const { return state_; }
-    BoundaryConditions<Dim> boundaryConditions;
-    std::optional<RigidGround<Dim>> ground;
-    std::optional<TimeSeriesTable> groundMotion;
-    std::optional<MaterialFailure<Dim>> failure; // none: an inverted bond is an error
-    Vec gravity;
+    /// Gravity, constraints, ground, excitation, failure (and contact, through useContact), before
+    /// the first step; the failure model refers to model(), so it is added once the solver exists.
+    SolverSetup<Dim>& setup() { return setup_; }
+    const SolverSetup<Dim>& setup() const { return setup_; }
 
-    /// Short-range contact between particles not bonded to each other (none by default).
+    /// Short-range contact between particles not bonded to each other (none by default); the
+    /// constructor calls it for setup.contact.
     void useContact(const ContactSettings& settings);
     const ShortRangeContact<Dim>* contact() const { return contact_ ? &*contact_ : nullptr; }
 
@@ -129,6 +138,7 @@ private:
     std::unique_ptr<ConstitutiveModel> elasticPart_; // material_'s elastic part, for elasticOnly stages
     std::unique_ptr<PeridynamicModel<Dim>> modelStorage_; // formulation of PeridynamicProperties
     PeridynamicModel<Dim>& model_;
+    SolverSetup<Dim> setup_;
     SolverState<Dim> state_;
     std::vector<Vec> force_;
     std::optional<ShortRangeContact<Dim>> contact_;

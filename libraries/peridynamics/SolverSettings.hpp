@@ -21,6 +21,7 @@
 //     }
 //     boundaryConditions { ... }    // see BoundaryConditions.hpp
 //     rigidGround { ... }           // optional, see RigidGround.hpp
+//     baseExcitation { ... }        // optional, see BaseExcitation.hpp (default: constant/groundMotion)
 //     contact { type shortRange; friction 0.5; }   // optional (off without it or with type none):
 //                                   // contact between unbonded particles, see ShortRangeContact.hpp
 //                                   // (stiffnessFactor 4, radiusFactor 0.9, referenceFactor 0.9, skin 0.3)
@@ -34,8 +35,8 @@
 // failure takes its weight elastically, keeps those stresses, and the full model, e.g.
 // Drucker-Prager, applies from the next stage on; the first step of that stage returns any stress
 // beyond the yield surface to it). A dynamic stage applies gravity and, with
-// groundMotion true, the base acceleration a(t) of constant/groundMotion as the body force
-// -rho a(t) along its direction: shaking in the frame of the moving base, with t counted from the
+// groundMotion true, the base acceleration a(t) (constant/groundMotion, or the baseExcitation) as
+// the body force -rho a(t): shaking in the frame of the moving base, with t counted from the
 // start of the stage and a = 0 after the record ends.
 //
 // Disk control. A write time (every writeInterval, and the run's last time) holds the writeFields

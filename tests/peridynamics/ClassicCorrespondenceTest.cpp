@@ -26,6 +26,7 @@
 #include "peridynamics/ClassicCorrespondenceModel.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
 #include "peridynamics/InfluenceFunction.hpp"
+#include "peridynamics/UniformBaseExcitation.hpp"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -47,7 +48,7 @@ PeridynamicProperties classicProps(double dx, const std::string& stabilisation, 
 {
     PeridynamicProperties p;
     p.horizon = 3 * dx;
-    p.formulation = PeridynamicProperties::Formulation::correspondence;
+    p.formulation = "correspondence";
     p.stabilisation = stabilisation;
     p.stabilisationCoefficient = G;
     p.influenceFunction = omega;
@@ -238,7 +239,7 @@ TEST(ClassicCorrespondence, ZeroEnergyModes)
     double dt = 1e300;
     for (const auto& [name, p] : models) {
         solvers.push_back(std::make_unique<ExplicitSolver<2>>(cloud, p, std::make_unique<LinearElastic>(rho, E, nu), Vec::Zero()));
-        solvers.back()->boundaryConditions.addFixed(border);
+        solvers.back()->setup().boundaryConditions.addFixed(border);
         dt = std::min(dt, 0.5 * solvers.back()->stableTimeStep());
     }
     // Lowest frequency bound: u = 0 on the innermost fixed rows, so the free region spans
@@ -311,8 +312,9 @@ std::unique_ptr<ExplicitSolver<2>> shakenClassicBlock(const ParticleCloud& cloud
     std::vector<label> base;
     for (std::size_t i = 0; i < cloud.size(); ++i)
         if (cloud.positions[i].y() < cloud.dx) base.push_back(static_cast<label>(i));
-    solver->boundaryConditions.addFixed(base);
-    solver->groundMotion = TimeSeriesTable({0, 0.05, 0.1, 0.2}, {0, 3, -2, 0});
+    solver->setup().boundaryConditions.addFixed(base);
+    solver->setup().baseExcitation =
+        std::make_unique<UniformBaseExcitation<2>>(TimeSeriesTable({0, 0.05, 0.1, 0.2}, {0, 3, -2, 0}));
     return solver;
 }
 
@@ -357,13 +359,13 @@ TEST(ClassicCorrespondence, PeridynamicPropertiesSelectTheModelAndItsStabilisati
 {
     const auto p = PeridynamicProperties::read(
         Dictionary::parse("formulation correspondence;\nstabilisation { type silling2017; coefficient 0.25; }\n", "pd"), 0.1);
-    EXPECT_EQ(p.formulation, PeridynamicProperties::Formulation::correspondence);
+    EXPECT_EQ(p.formulation, "correspondence");
     EXPECT_EQ(p.stabilisation, "silling2017");
     EXPECT_EQ(p.stabilisationCoefficient, 0.25);
     const auto none = PeridynamicProperties::read(Dictionary::parse("formulation correspondence;\nstabilisation { type none; }\n"), 0.1);
     EXPECT_EQ(none.stabilisation, "none");
     // The default stays the bond-associated model.
-    EXPECT_EQ(PeridynamicProperties::read(Dictionary::parse(""), 0.1).formulation, PeridynamicProperties::Formulation::bondAssociated);
+    EXPECT_EQ(PeridynamicProperties::read(Dictionary::parse(""), 0.1).formulation, "bondAssociated");
     const auto message = [](const std::string& text) { return test::peridynamicPropertiesError(text); };
     EXPECT_NE(message("formulation correspondence;\n").find("needs a zero-energy-mode stabilisation"), std::string::npos);
     EXPECT_NE(message("formulation correspondence;\nstabilisation { type hourglass; }\n").find("silling2017"), std::string::npos);

@@ -99,7 +99,7 @@ TEST(Contact, ABlockDroppedOnABlockDoesNotPassThroughIt)
         std::vector<label> base;
         for (std::size_t i = 0; i < n1; ++i)
             if (cloud.positions[i].y() < dx) base.push_back(static_cast<label>(i));
-        solver->boundaryConditions.addFixed(base);
+        solver->setup().boundaryConditions.addFixed(base);
         for (std::size_t i = n1; i < cloud.size(); ++i) solver->state().v[i] = Eigen::Vector2d(0, -v0);
         solver->initialiseAccelerations(Eigen::Vector2d(0, -g));
         const double dt = 0.5 * solver->stableTimeStep();
@@ -166,7 +166,7 @@ TEST(Contact, ABlockSlidingOnAFixedLayerDeceleratesAtMuG)
         d = solver->contact()->contactDistance(0, n1);
         std::vector<label> layer;
         for (std::size_t i = 0; i < n1; ++i) layer.push_back(static_cast<label>(i));
-        solver->boundaryConditions.addFixed(layer);
+        solver->setup().boundaryConditions.addFixed(layer);
         solver->initialiseAccelerations(Eigen::Vector2d(0, -g));
         const double dt = 0.5 * solver->stableTimeStep();
         auto meanVelocity = [&] {
@@ -207,9 +207,9 @@ void breakEveryBond(ExplicitSolver<2>& solver)
 {
     std::vector<std::int64_t> all(solver.model().nBonds());
     for (std::size_t b = 0; b < all.size(); ++b) all[b] = static_cast<std::int64_t>(b);
-    solver.failure = MaterialFailure<2>(solver.model(), nullptr, true);
+    solver.setup().failure = MaterialFailure<2>(solver.model(), nullptr, true);
     auto& s = solver.state();
-    solver.failure->breakBonds(all, s.x, s.bonds, solver.model());
+    solver.setup().failure->breakBonds(all, s.x, s.bonds, solver.model());
 }
 
 struct Collision {
@@ -352,10 +352,10 @@ std::unique_ptr<ExplicitSolver<2>> halfGranularBlock()
     for (std::size_t A = 0; A < cloud.size(); ++A)
         if (cloud.positions[A].y() > 15 * dx)
             for (std::int64_t b = fam.offsets[A]; b < fam.offsets[A + 1]; ++b) upper.push_back(b);
-    solver->failure = MaterialFailure<2>(solver->model(), nullptr, true);
+    solver->setup().failure = MaterialFailure<2>(solver->model(), nullptr, true);
     auto& s = solver->state();
-    solver->failure->breakBonds(upper, s.x, s.bonds, solver->model());
-    solver->ground = RigidGround<2>(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1), 0.4);
+    solver->setup().failure->breakBonds(upper, s.x, s.bonds, solver->model());
+    solver->setup().ground = RigidGround<2>(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1), 0.4);
     solver->useContact(contactWith(0.5));
     std::uint64_t seed = 11;
     for (std::size_t i = 0; i < cloud.size(); ++i)

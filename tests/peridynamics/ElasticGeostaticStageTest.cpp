@@ -37,8 +37,8 @@ std::unique_ptr<ExplicitSolver<2>> column(std::unique_ptr<ConstitutiveModel> mat
         if (X.y() < 2 * dx) base.push_back(static_cast<label>(i));
         if (X.x() < dx || X.x() > 12 * dx - dx) sides.push_back(static_cast<label>(i));
     }
-    solver->boundaryConditions.addFixed(base);
-    solver->boundaryConditions.addRoller(sides, Eigen::Vector2d::UnitX());
+    solver->setup().boundaryConditions.addFixed(base);
+    solver->setup().boundaryConditions.addRoller(sides, Eigen::Vector2d::UnitX());
     return solver;
 }
 

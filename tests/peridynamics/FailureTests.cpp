@@ -129,7 +129,7 @@ TEST(Failure, ParticlesThatLoseEveryBondFallFreely)
     const Eigen::Vector2d g(0, -9.81);
     const auto cloud = test::squareLattice(10, 10, dx);
     auto solver = makeSolver(cloud, g);
-    solver->failure = MaterialFailure<2>(solver->model(), criticalStretch(0.05), true);
+    solver->setup().failure = MaterialFailure<2>(solver->model(), criticalStretch(0.05), true);
     auto& s = solver->state();
     for (auto& x : s.x) x *= 1.2; // every bond stretched by 20 %
     solver->initialiseAccelerations(g);
@@ -147,7 +147,7 @@ TEST(Failure, InvertedParticlesFailInsteadOfStoppingTheRun)
     const auto cloud = test::squareLattice(8, 8, dx);
     for (const bool particleFailure : {true, false}) {
         auto solver = makeSolver(cloud);
-        solver->failure = MaterialFailure<2>(solver->model(), nullptr, particleFailure);
+        solver->setup().failure = MaterialFailure<2>(solver->model(), nullptr, particleFailure);
         auto& s = solver->state();
         solver->initialiseAccelerations(Eigen::Vector2d::Zero());
         for (auto& x : s.x) x.x() = -x.x(); // a mirror image: det F_xi = -1 for every bond, no bond stretched
@@ -171,7 +171,7 @@ TEST(Failure, OnlyTheParticlesWhoseBondsInvertFail)
     const double dx = 0.5, dt = 1e-3, horizon = 3 * dx, half = 12.0;
     const auto cloud = test::squareLattice(48, 48, dx);
     auto solver = makeSolver(cloud);
-    solver->failure = MaterialFailure<2>(solver->model(), nullptr, true);
+    solver->setup().failure = MaterialFailure<2>(solver->model(), nullptr, true);
     auto& s = solver->state();
     solver->initialiseAccelerations(Eigen::Vector2d::Zero());
     for (auto& x : s.x)
@@ -221,9 +221,9 @@ std::unique_ptr<ExplicitSolver<2>> tornBlock(ParticleCloud& cloud, bool druckerP
         if (cloud.positions[i].y() < dx) base.push_back(static_cast<label>(i));
         if (cloud.positions[i].y() > 10 - 2 * dx) top.push_back(static_cast<label>(i));
     }
-    solver->boundaryConditions.addFixed(base);
-    solver->boundaryConditions.addVelocity(top, Eigen::Vector2d(0, 0.3));
-    solver->failure = MaterialFailure<2>(solver->model(), criticalStretch(0.004), true);
+    solver->setup().boundaryConditions.addFixed(base);
+    solver->setup().boundaryConditions.addVelocity(top, Eigen::Vector2d(0, 0.3));
+    solver->setup().failure = MaterialFailure<2>(solver->model(), criticalStretch(0.004), true);
     return solver;
 }
 
@@ -408,13 +408,13 @@ TEST(Failure, BondsBrokenInAStepKeepTheStepsStrainIncrement)
     auto prescribe = [&](ExplicitSolver<2>& solver) {
         const auto& X = solver.model().referencePositions();
         for (std::size_t i = 0; i < X.size(); ++i)
-            solver.boundaryConditions.addVelocity({static_cast<label>(i)}, Eigen::Vector2d(rate * X[i].x(), 0));
+            solver.setup().boundaryConditions.addVelocity({static_cast<label>(i)}, Eigen::Vector2d(rate * X[i].x(), 0));
         solver.state().v = std::vector<Eigen::Vector2d>(X.size());
         for (std::size_t i = 0; i < X.size(); ++i) solver.state().v[i] = Eigen::Vector2d(rate * X[i].x(), 0);
     };
     auto breaking = makeSolver(cloud);
     prescribe(*breaking);
-    breaking->failure = MaterialFailure<2>(breaking->model(), criticalStretch(0.0105), true);
+    breaking->setup().failure = MaterialFailure<2>(breaking->model(), criticalStretch(0.0105), true);
     breaking->initialiseAccelerations(Eigen::Vector2d::Zero());
     for (int k = 0; k < 30; ++k) breaking->step(dt, 0.0, Eigen::Vector2d::Zero()); // stretch 0.015 along x at the end
     const auto& intact = breaking->state().bonds.intact;
@@ -475,13 +475,13 @@ TEST(Failure, ThreeDimensionalBlockStretchedApartFallsFreely)
     ExplicitSolver<3> solver(cloud, p, std::make_unique<LinearElastic>(rho, E, nu), g);
     const double Gc = 50;
     const double s0 = std::sqrt(5 * Gc / (6 * E * p.horizon)); // nu = 1/4: Silling & Askari (2005)
-    solver.failure =
+    solver.setup().failure =
         MaterialFailure<3>::read(Dictionary::parse("bondFailure { type criticalStretch; energyReleaseRate 50; }"), p, solver.model());
-    ASSERT_TRUE(solver.failure);
+    ASSERT_TRUE(solver.setup().failure);
     {
         // Just below s0 no bond breaks, so the dictionary's s0 is eq. 17's to within 1e-6.
         ExplicitSolver<3> below(cloud, p, std::make_unique<LinearElastic>(rho, E, nu), g);
-        below.failure = MaterialFailure<3>::read(Dictionary::parse("bondFailure { type criticalStretch; energyReleaseRate 50; }"), p,
+        below.setup().failure = MaterialFailure<3>::read(Dictionary::parse("bondFailure { type criticalStretch; energyReleaseRate 50; }"), p,
                                                  below.model());
         for (auto& x : below.state().x) x *= 1 + s0 * (1 - 1e-6);
         below.initialiseAccelerations(g);

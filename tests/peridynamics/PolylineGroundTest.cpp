@@ -157,7 +157,7 @@ TEST(PolylineGround, ElasticBlockSlidesDownTheSegmentAtCoulombAcceleration)
     const double mu = 0.2, T = 0.4;
     const double a = g * (std::sin(theta) - mu * std::cos(theta));
     auto b = makeBlockOnSlope();
-    b.solver->ground = RigidGround<2>(slopePolyline(), mu);
+    b.solver->setup().ground = RigidGround<2>(slopePolyline(), mu);
     const auto [vAlong, lowest] = runBlock(*b.solver, slopePolyline(), T);
     std::cout << "elastic block on the incline: mean velocity " << vAlong << " m/s, a t = " << a * T
               << " m/s; lowest clearance " << lowest << " m\n";
@@ -174,7 +174,7 @@ TEST(PolylineGround, ElasticBlockSticksWhenFrictionExceedsTanTheta)
     const double factors[2] = {0.5, 0.25};
     for (int k = 0; k < 2; ++k) {
         auto b = makeBlockOnSlope();
-        b.solver->ground = RigidGround<2>(slopePolyline(), mu);
+        b.solver->setup().ground = RigidGround<2>(slopePolyline(), mu);
         std::tie(v[k], lowest[k]) = runBlock(*b.solver, slopePolyline(), T, factors[k], &dt[k]);
     }
     // It does not slide (frictionless it would be at g sin(theta) T = 1.34 m/s), but it creeps: each
@@ -201,15 +201,15 @@ TEST(PolylineGround, OneSegmentPolylineGivesThePlaneBits)
     const auto poly = slopePolyline();
     const V2 A = poly[1], B = poly[2];
     auto planeRun = makeBlockOnSlope();
-    planeRun.solver->ground = RigidGround<2>(A, V2(-(B - A).y(), (B - A).x()), 0.2);
+    planeRun.solver->setup().ground = RigidGround<2>(A, V2(-(B - A).y(), (B - A).x()), 0.2);
     auto polyRun = makeBlockOnSlope();
     std::ostringstream text;
     text.precision(17);
     text << "type polyline; points ((" << A.x() << " " << A.y() << ") (" << B.x() << " " << B.y() << ")); friction 0.2;";
     const Dictionary d = Dictionary::parse(text.str());
-    polyRun.solver->ground = RigidGround<2>(d);
+    polyRun.solver->setup().ground = RigidGround<2>(d);
     d.checkAllKeysUsed("test");
-    ASSERT_TRUE(polyRun.solver->ground->isPolyline());
+    ASSERT_TRUE(polyRun.solver->setup().ground->isPolyline());
     runBlock(*planeRun.solver, poly, 0.1);
     runBlock(*polyRun.solver, poly, 0.1);
     const auto& p = planeRun.solver->state();
@@ -229,9 +229,9 @@ TEST(PolylineGround, OneSegmentPolylineGivesThePlaneBits)
     h.precision(17);
     h << flatY;
     auto flatPlane = makeBlockOnSlope();
-    flatPlane.solver->ground = RigidGround<2>(Dictionary::parse("point (0 " + h.str() + "); normal (0 1); friction 0.3;"));
+    flatPlane.solver->setup().ground = RigidGround<2>(Dictionary::parse("point (0 " + h.str() + "); normal (0 1); friction 0.3;"));
     auto flatPoly = makeBlockOnSlope();
-    flatPoly.solver->ground =
+    flatPoly.solver->setup().ground =
         RigidGround<2>(Dictionary::parse("type polyline; points ((-50 " + h.str() + ") (50 " + h.str() + ")); friction 0.3;"));
     runBlock(*flatPlane.solver, poly, 0.1);
     runBlock(*flatPoly.solver, poly, 0.1);

@@ -9,6 +9,7 @@
 #include "constitutive/LinearElastic.hpp"
 #include "core/Case.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
+#include "peridynamics/UniformBaseExcitation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -28,9 +29,10 @@ inline std::unique_ptr<ExplicitSolver<2>> shakenSlope(ParticleCloud& cloud, int 
     std::vector<label> base;
     for (std::size_t i = 0; i < cloud.size(); ++i)
         if (cloud.positions[i].y() < dx) base.push_back(static_cast<label>(i));
-    solver->boundaryConditions.addFixed(base);
-    solver->ground = RigidGround<2>(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1), 0.4);
-    solver->groundMotion = TimeSeriesTable({0, 0.05, 0.1, 0.2}, {0, 3, -2, 0});
+    solver->setup().boundaryConditions.addFixed(base);
+    solver->setup().ground = RigidGround<2>(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1), 0.4);
+    solver->setup().baseExcitation =
+        std::make_unique<UniformBaseExcitation<2>>(TimeSeriesTable({0, 0.05, 0.1, 0.2}, {0, 3, -2, 0}));
     return solver;
 }
 

@@ -58,7 +58,7 @@ TEST(Solver, PWaveSpeedInLaterallyConfinedBar)
     const double dx = 0.05;
     auto cloud = test::squareLattice(400, 6, dx);
     auto solver = makeSolver(cloud);
-    solver->boundaryConditions.addRoller(where(cloud, [](const Vector3&) { return true; }), Eigen::Vector2d::UnitY());
+    solver->setup().boundaryConditions.addRoller(where(cloud, [](const Vector3&) { return true; }), Eigen::Vector2d::UnitY());
     const double M = E * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
     const double c = std::sqrt(M / rho);
     // A velocity pulse v = a exp(-((x - x0)/w)^2) at zero strain splits into two halves that
@@ -100,8 +100,8 @@ TEST(Solver, GeostaticStressOfConfinedColumn)
     auto cloud = test::squareLattice(nx, ny, dx);
     const double g = 9.81, H = ny * dx, W = nx * dx;
     auto solver = makeSolver(cloud, Eigen::Vector2d(0, -g));
-    solver->boundaryConditions.addFixed(where(cloud, [&](const Vector3& X) { return X.y() < 2 * dx; }));
-    solver->boundaryConditions.addRoller(where(cloud, [&](const Vector3& X) { return X.x() < dx || X.x() > W - dx; }),
+    solver->setup().boundaryConditions.addFixed(where(cloud, [&](const Vector3& X) { return X.y() < 2 * dx; }));
+    solver->setup().boundaryConditions.addRoller(where(cloud, [&](const Vector3& X) { return X.x() < dx || X.x() > W - dx; }),
                                          Eigen::Vector2d::UnitX());
     SolverSettings settings;
     StageSettings geo;
@@ -435,7 +435,7 @@ TEST(Solver, BlockSlidingOnRigidGroundDeceleratesAtMuG)
     const double dx = 0.25, g = 9.81, mu = 0.3, v0 = 1.0;
     auto cloud = test::squareLattice(16, 6, dx);
     auto solver = makeSolver(cloud, Eigen::Vector2d(0, -g));
-    solver->ground = RigidGround<2>(Eigen::Vector2d(0, 0.5 * dx), Eigen::Vector2d(0, 1), mu);
+    solver->setup().ground = RigidGround<2>(Eigen::Vector2d(0, 0.5 * dx), Eigen::Vector2d(0, 1), mu);
     for (auto& v : solver->state().v) v = Eigen::Vector2d(v0, 0);
     solver->initialiseAccelerations(Eigen::Vector2d(0, -g));
     const double dt = 0.5 * solver->stableTimeStep();

@@ -40,7 +40,8 @@ std::unique_ptr<ExplicitSolver<2>> runSlope(const SolverSettings& settings, doub
 {
     ParticleCloud cloud;
     auto solver = test::shakenSlope(cloud, 30, 8);
-    if (paddedTo > 0) solver->groundMotion = TimeSeriesTable({0, 0.05, 0.1, 0.2, paddedTo}, {0, 3, -2, 0, 0});
+    if (paddedTo > 0) solver->setup().baseExcitation =
+        std::make_unique<UniformBaseExcitation<2>>(TimeSeriesTable({0, 0.05, 0.1, 0.2, paddedTo}, {0, 3, -2, 0, 0}));
     solver->initialiseAccelerations(Eigen::Vector2d(0, -9.81));
     solver->run(settings, dt, c, log);
     return solver;

@@ -12,6 +12,7 @@
 #include "core/Dictionary.hpp"
 #include "peridynamics/BondFailureCriterion.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
+#include "peridynamics/UniformBaseExcitation.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -76,12 +77,12 @@ template <int Dim> Vec<Dim> gravity()
 // A Drucker-Prager slope on the rigid ground y = 0 with a fixed base, shaken along x.
 template <int Dim>
 std::unique_ptr<ExplicitSolver<Dim>> shakenSoilSlope(const ParticleCloud& cloud,
-                                                     PeridynamicProperties::Formulation formulation = PeridynamicProperties::Formulation::bondAssociated)
+                                                     const std::string& formulation = "bondAssociated")
 {
     PeridynamicProperties properties;
     properties.horizon = 3 * cloud.dx;
     properties.formulation = formulation;
-    if (formulation == PeridynamicProperties::Formulation::correspondence) {
+    if (formulation == "correspondence") {
         properties.stabilisation = "silling2017";
         properties.stabilisationCoefficient = 0.1;
     }
@@ -93,11 +94,12 @@ std::unique_ptr<ExplicitSolver<Dim>> shakenSoilSlope(const ParticleCloud& cloud,
     std::vector<label> base;
     for (std::size_t i = 0; i < cloud.size(); ++i)
         if (cloud.positions[i].y() < cloud.dx) base.push_back(static_cast<label>(i));
-    solver->boundaryConditions.addFixed(base);
+    solver->setup().boundaryConditions.addFixed(base);
     Vec<Dim> up = Vec<Dim>::Zero();
     up[1] = 1;
-    solver->ground = RigidGround<Dim>(Vec<Dim>::Zero(), up, 0.4);
-    solver->groundMotion = TimeSeriesTable({0, 0.05, 0.1, 0.2}, {0, 3, -2, 0});
+    solver->setup().ground = RigidGround<Dim>(Vec<Dim>::Zero(), up, 0.4);
+    solver->setup().baseExcitation =
+        std::make_unique<UniformBaseExcitation<Dim>>(TimeSeriesTable({0, 0.05, 0.1, 0.2}, {0, 3, -2, 0}));
     return solver;
 }
 
@@ -112,9 +114,9 @@ template <int Dim> Counted allocationsOfSteps(ExplicitSolver<Dim>& solver, int w
     const double dt = 1e-3;
     solver.initialiseAccelerations(gravity<Dim>());
     auto body = [&](int n) {
-        Vec<Dim> b = gravity<Dim>();
-        b[0] = -(*solver.groundMotion)(n * dt);
-        return b;
+        StageSettings shaking;
+        shaking.groundMotion = true;
+        return solver.bodyAcceleration(shaking, n * dt);
     };
     int n = 0;
     for (; n < warmUp; ++n) solver.step(dt, 0.0, body(n));
@@ -158,7 +160,7 @@ TEST(TimeLoop, AStepWithBondFailureOnAllocatesNothingWhileNoBondBreaks)
     const ParticleCloud cloud = test::squareLattice(60, 20, 0.5);
     auto solver = shakenSoilSlope<2>(cloud);
     const auto d = Dictionary::parse("type criticalStretch; criticalStretch 10;");
-    solver->failure =
+    solver->setup().failure =
         MaterialFailure<2>(solver->model(), BondFailureRegistry::create("criticalStretch", d.where(), "criterion", d, BondFailureContext{}), true);
     EXPECT_EQ(allocationsOfSteps(*solver, 10, 200).allocations, 0);
 }
@@ -166,7 +168,7 @@ TEST(TimeLoop, AStepWithBondFailureOnAllocatesNothingWhileNoBondBreaks)
 TEST(TimeLoop, AStepOfTheClassicModelAllocatesNothing)
 {
     const ParticleCloud cloud = test::squareLattice(60, 20, 0.5);
-    auto solver = shakenSoilSlope<2>(cloud, PeridynamicProperties::Formulation::correspondence);
+    auto solver = shakenSoilSlope<2>(cloud, "correspondence");
     EXPECT_EQ(allocationsOfSteps(*solver, 10, 100).allocations, 0);
 }
 

@@ -41,10 +41,14 @@ template <int Dim> int solve(const Case& c, const ParticleCloud& cloud)
               << "Read " << (c.constant() / "peridynamicProperties").string() << ": " << properties.describe() << "\n"
               << "Read " << (c.constant() / "g").string() << ": g = (" << g.transpose() << ") m/s^2\n";
 
+    // Gravity, constraints, ground, contact and the base excitation (read before the families are built,
+    // so that a mistake in them is reported at once).
+    SolverSetup<Dim> setup = SolverSetup<Dim>::read(c, cloud, settings, g);
+
     std::cout << "Building families and the reference configuration ..." << std::endl;
-    ExplicitSolver<Dim> solver(cloud, properties, std::move(material), g);
+    ExplicitSolver<Dim> solver(cloud, properties, std::move(material), std::move(setup));
     auto& model = solver.model();
-    solver.failure = MaterialFailure<Dim>::read(pdDict, properties, model);
+    solver.setup().failure = MaterialFailure<Dim>::read(pdDict, properties, model); // refers to the model
     pdDict.checkAllKeysUsed("pdFoam");
     std::cout << "    " << model.nParticles() << " particles, " << model.nBonds() << " bonds, " << model.storageSummary() << ", "
               << omp_get_max_threads() << " OpenMP threads\n";
@@ -52,28 +56,12 @@ template <int Dim> int solve(const Case& c, const ParticleCloud& cloud)
         std::cout << "    note: the particles are not in the order blockParticles writes (column by column along the longest "
                      "side); renumberParticles puts them in it, with their fields: neighbours closer in memory run faster, "
                      "on several threads most\n";
-    if (control.found("boundaryConditions"))
-        solver.boundaryConditions = BoundaryConditions<Dim>(control.subDict("boundaryConditions"), cloud);
-    if (solver.failure) std::cout << "    " << solver.failure->describe() << "\n";
-    for (const auto& d : solver.boundaryConditions.descriptions()) std::cout << "    boundary " << d << "\n";
-    if (control.found("rigidGround")) {
-        solver.ground = RigidGround<Dim>(control.subDict("rigidGround"));
-        std::cout << "    " << solver.ground->describe() << "\n";
-    }
-    if (const auto contact = ContactSettings::read(control)) {
-        solver.useContact(*contact);
-        std::cout << "    " << solver.contact()->describe() << "\n";
-    }
-    bool shakes = false;
-    for (const auto& st : settings.stages) shakes = shakes || st.groundMotion;
-    if (shakes) {
-        solver.groundMotion = TimeSeriesTable::read(c.constant() / "groundMotion");
-        const auto& gm = *solver.groundMotion;
-        std::cout << "Read " << (c.constant() / "groundMotion").string() << ": " << gm.times().size() << " samples to t = "
-                  << gm.endTime() << " s along (" << gm.direction.transpose() << ") [" << gm.description << "]\n"
-                  << "    applied as the body force -rho a(t) (shaking in the frame of the moving base), t from the start "
-                     "of the shaking stage; a = 0 after t = " << gm.endTime() << " s and the run goes on to endTime\n";
-    }
+    const auto& set = solver.setup();
+    if (set.failure) std::cout << "    " << set.failure->describe() << "\n";
+    for (const auto& d : set.boundaryConditions.descriptions()) std::cout << "    boundary " << d << "\n";
+    if (set.ground) std::cout << "    " << set.ground->describe() << "\n";
+    if (solver.contact()) std::cout << "    " << solver.contact()->describe() << "\n";
+    if (set.baseExcitation) std::cout << set.baseExcitation->describe() << "\n";
     control.checkAllKeysUsed("pdFoam");
 
     const double cfl = solver.cflTimeStep(), stable = solver.stableTimeStep();

@@ -172,11 +172,13 @@ template <int Dim> void measure(const std::string& name, const ParticleCloud& cl
     const auto t0 = std::chrono::steady_clock::now();
     Vec g = Vec::Zero();
     g[Dim - 1] = -9.81;
-    ExplicitSolver<Dim> solver(cloud, props, benchmarkMaterial(), g);
     std::vector<label> base;
     for (std::size_t i = 0; i < cloud.size(); ++i)
         if (cloud.positions[i][Dim - 1] < cloud.dx) base.push_back(static_cast<label>(i));
-    solver.boundaryConditions.addFixed(base);
+    SolverSetup<Dim> fixedBase;
+    fixedBase.gravity = g;
+    fixedBase.boundaryConditions.addFixed(base);
+    ExplicitSolver<Dim> solver(cloud, props, benchmarkMaterial(), std::move(fixedBase));
     const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double dt = 0.5 * solver.cflTimeStep();
     auto& model = solver.model();
