@@ -253,3 +253,29 @@ TEST(PdFoam, BadContactSettingsAreReportedAtTheirLine)
     EXPECT_NE(out.find("friction -0.2 is out of its range [0, infinity)"), std::string::npos) << out;
     EXPECT_TRUE(timeNames(dir.path()).empty()) << "nothing written";
 }
+
+TEST(PdFoam, BaseExcitationOfTwoHalfRecordsIsTheWholeRecord)
+{
+    // baseExcitation components with two tables of half the record each, along x: a_b is their
+    // sum, the whole record, and halving is exact in floating point (as is the interpolation of
+    // halved values and the sum of two halves), so the run writes the very bits of the default
+    // (uniform, constant/groundMotion).
+    test::TemporaryDirectory whole, halves;
+    writeCase(whole, "0.3");
+    writeCase(halves, "0.3",
+              "baseExcitation { type components; files (\"constant/halfA\" \"constant/halfB\"); }\n");
+    for (const char* half : {"constant/halfA", "constant/halfB"})
+        halves.write(half, "direction (1 0 0);\nunits \"m/s^2\";\ndescription \"half the test pulse\";\n"
+                           "values 4 ((0 0) (0.05 1) (0.1 -1) (0.15 0));\n");
+    ASSERT_EQ(runPdFoam(whole.path(), "log"), 0) << log(whole.path(), "log");
+    ASSERT_EQ(runPdFoam(halves.path(), "log"), 0) << log(halves.path(), "log");
+    EXPECT_NE(log(halves.path(), "log").find("the sum of the 2 components"), std::string::npos) << log(halves.path(), "log");
+    for (const char* f : {"D", "U", "sigma", "restart/x", "restart/v", "restart/a"}) {
+        const auto a = whole.path() / "0.3" / f, b = halves.path() / "0.3" / f;
+        ASSERT_TRUE(std::filesystem::exists(a) && std::filesystem::exists(b)) << f;
+        EXPECT_EQ(readFileToString(a), readFileToString(b)) << f;
+    }
+    // The shaking stage applied the record (the comparison is not of two runs without shaking).
+    const std::string out = log(whole.path(), "log");
+    EXPECT_NE(out.find("ground motion: record time 0 is t = 0.1 s"), std::string::npos) << out;
+}
