@@ -6,9 +6,9 @@
 //     baseExcitation { type components; files ("constant/groundMotionX" "constant/groundMotionY"); }
 //
 // The solver runs in the frame of the moving base: every particle feels the body force per unit
-// mass -a_b(tau), a_b the base acceleration at tau, the time since the start of the first shaking
-// stage (SolverSettings.hpp). A base excitation gives that term; a new kind of shaking (more
-// components, a rotation-free motion from a table of vectors, ...) is one new .cpp file with
+// mass -a_b(tau), a_b the base acceleration at tau, the time since the start of the shaking stage
+// (SolverSettings.hpp). A base excitation gives that term; a new kind of shaking (more components,
+// a motion from a table of vectors, ...) is one new .cpp file with
 //
 //     const bool registered2 = BaseExcitationRegistry<2>::add("name", "one line", make<2>);   // and <3>
 //
