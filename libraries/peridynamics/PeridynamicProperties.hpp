@@ -3,7 +3,8 @@
 //     horizonFactor   3;            // delta = horizonFactor * dx  (or: horizon 1.5; in metres)
 //     m1              3;            // eq. 12 length bias
 //     m2              3;            // eq. 12 angular bias
-//     formulation     bondAssociated;   // bondAssociated (section 2.2) | correspondence (one F per particle, eq. 5-7)
+//     formulation     bondAssociated;   // bondAssociated (section 2.2) | correspondence (one F per particle, eq. 5-7),
+//                                   // or any other registered by name (PeridynamicModel.hpp)
 //     implementation  fast;         // bondAssociated only: fast (the vectorised kernels, default) | reference
 //                                   // (the plain per-bond code of peridynamics/reference/: same physics, slower)
 //     stabilisation   { type silling2017; coefficient 0.1; }  // correspondence only, required there:
@@ -30,7 +31,6 @@
 namespace periSlide {
 
 struct PeridynamicProperties {
-    enum class Formulation { bondAssociated, correspondence };
     enum class Normalisation { consistent, none, horizonVolumeRatio };
     enum class PairStorage { automatic, precomputed, onTheFly };
     enum class ForceState { variational, bondStress };
@@ -40,7 +40,8 @@ struct PeridynamicProperties {
     double horizon = 0;            // delta (m)
     double horizonFactor = 3;      // delta / dx
     double m1 = 3, m2 = 3;
-    Formulation formulation = Formulation::bondAssociated;
+    std::string formulation = "bondAssociated"; // the PeridynamicModel by name (PeridynamicModelRegistry)
+    SourceLocation formulationWhere;            // where the dictionary gave it
     Implementation implementation = Implementation::fast;
     std::string influenceFunction = "constant";
     ForceState forceState = ForceState::variational;
