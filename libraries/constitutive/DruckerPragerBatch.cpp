@@ -40,7 +40,12 @@ inline Wide evolved(const Wide& x0, double H, double residual, const Wide& epsBa
 void DruckerPrager::integrate(const Batch& b) const
 {
     // Blocks of sixteen lanes, two vectors of eight (a batch of another width: the default's
-    // scalar update, lane by lane).
+    // scalar update, lane by lane). One block, the fast 2D kernel's batch, directly.
+    if (b.width == batchBlock) {
+        if (b.planeStrain) integrateBatch<true>(b);
+        else integrateBatch<false>(b);
+        return;
+    }
     if (b.width % batchBlock != 0) {
         ConstitutiveModel::integrate(b);
         return;
