@@ -24,6 +24,10 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 
 option(PERISLIDE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PERISLIDE_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+# libFuzzer targets of the input readers (tests/fuzz, doc/testing.md): Clang only. Everything is
+# then compiled with coverage and AddressSanitizer + UndefinedBehaviorSanitizer, so build them in a
+# folder of their own (tests/fuzz/runFuzzers.sh does).
+option(PERISLIDE_FUZZ "Build the libFuzzer targets (Clang; instruments the whole build)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED) # header-only: Boost.CRC (libraries/studies/RecordChecksum)
@@ -54,7 +58,10 @@ if(PERISLIDE_ARCH)
 endif()
 
 # -Wrestrict: GCC 12 reports false positives on std::string concatenation (GCC bug 105329).
-add_compile_options(-Wall -Wextra -Wpedantic -Wno-restrict)
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 
 set(PERISLIDE_VERSION_STRING ${PROJECT_VERSION})
 
@@ -82,8 +89,19 @@ function(periSlide_add_application name)
   install(TARGETS ${name} RUNTIME DESTINATION bin)
 endfunction()
 
+if(PERISLIDE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PERISLIDE_FUZZ needs Clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(libraries)
 add_subdirectory(applications)
+if(PERISLIDE_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(PERISLIDE_BUILD_TESTS)
   enable_testing()

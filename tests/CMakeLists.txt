@@ -40,7 +40,7 @@ add_subdirectory(support)
 file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 foreach(child ${children})
   get_filename_component(dir ${child} DIRECTORY)
-  if(NOT dir STREQUAL "support")
+  if(NOT dir STREQUAL "support" AND NOT dir STREQUAL "fuzz") # fuzz: added by the top level
     add_subdirectory(${dir})
   endif()
 endforeach()
