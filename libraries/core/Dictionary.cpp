@@ -28,6 +28,7 @@ public:
     /// Parse entries into `dict` until '}' (when `braced`) or the end of the input.
     void parseBody(Dictionary& dict, bool braced, const SourceLocation& openedAt)
     {
+        if (braced) enterNested(openedAt);
         scopes_.push_back(&dict);
         if (asWritten_) dict.body_.begin = dict.body_.lastItemEnd = lexer_.position();
         while (true) {
@@ -49,6 +50,7 @@ public:
             if (asWritten_) dict.body_.lastItemEnd = lexer_.position();
         }
         scopes_.pop_back();
+        if (braced) --nesting_;
     }
 
 private:
@@ -81,6 +83,9 @@ private:
             expect(';', "after '" + keyToken.text + "'");
             if (!source.isDictionary())
                 throw InputError(keyToken.where, "'" + keyToken.text + "' at keyword position must name a dictionary");
+            std::size_t n = 0;
+            for (const Entry& e : source.dict->entries()) n += valueCount(e);
+            spendExpansion(n, keyToken);
             for (const Entry& e : source.dict->entries()) dict.insert(e.clone());
             return;
         }
@@ -140,7 +145,10 @@ private:
         // against the same enclosing scopes.
         std::vector<Dictionary*> outer(scopes_.begin(), scopes_.end() - 1);
         DictionaryParser included(text, target.string(), outer, includeDepth_ + 1);
+        included.nesting_ = nesting_;
+        included.expanded_ = expanded_;
         included.parseBody(dict, false, SourceLocation{target.string(), 1, 1});
+        expanded_ = included.expanded_;
     }
 
     /// Append one value item (a token, a list, a substitution) to `out`.
@@ -175,6 +183,7 @@ private:
         case Token::Kind::Word: {
             if (!asWritten_ && t.text.size() > 1 && t.text[0] == '$') {
                 const Entry& source = resolve(t);
+                spendExpansion(valueCount(source), t);
                 if (source.isDictionary()) {
                     Value v;
                     v.kind = Value::Kind::Dictionary;
@@ -225,6 +234,7 @@ private:
 
     Value parseList(const Token& open, char close)
     {
+        enterNested(open.where);
         Value list;
         list.kind = Value::Kind::List;
         list.where = open.where;
@@ -247,6 +257,7 @@ private:
             appendItem(list.items);
         }
         --inList_;
+        --nesting_;
         return list;
     }
 
@@ -264,6 +275,9 @@ private:
             list.kind = Value::Kind::List;
             list.where = sizeToken.where;
             if (one.size() != 1) throw InputError(sizeToken.where, "a uniform list N{...} holds exactly one value");
+            const std::size_t each = valueCount(one.front());
+            if (n > maxExpandedValues / each) spendExpansion(maxExpandedValues + 1, sizeToken);
+            spendExpansion(n * each, sizeToken);
             list.items.assign(n, one.front());
             return list;
         }
@@ -330,11 +344,51 @@ private:
         throw InputError(t.where, msg);
     }
 
+    // Limits that keep a malformed or malicious text from exhausting the stack (the parser
+    // recurses once per level) or the memory (N{...} and $name copy values: each doubling
+    // `b ($a $a);` line doubles the size). Real dictionaries stay far below both.
+    static constexpr int maxNesting = 64;
+    static constexpr std::size_t maxExpandedValues = 100'000;
+
+    void enterNested(const SourceLocation& where)
+    {
+        if (++nesting_ > maxNesting)
+            throw InputError(where, "lists and dictionaries nested more than " + std::to_string(maxNesting) + " deep");
+    }
+
+    /// Counts the values that a substitution or a uniform list copies against the budget.
+    void spendExpansion(std::size_t n, const Token& at)
+    {
+        expanded_ += std::min(n, maxExpandedValues + 1);
+        if (expanded_ > maxExpandedValues)
+            throw InputError(at.where, "substitutions and uniform lists N{...} expand to more than " +
+                                           std::to_string(maxExpandedValues) + " values (at " + at.describe() + ")");
+    }
+
+    static std::size_t valueCount(const Value& v)
+    {
+        std::size_t n = 1;
+        for (const Value& item : v.items) n += valueCount(item);
+        if (v.dict)
+            for (const Entry& e : v.dict->entries()) n += valueCount(e);
+        return n;
+    }
+    static std::size_t valueCount(const Entry& e)
+    {
+        std::size_t n = 1;
+        for (const Value& v : e.values) n += valueCount(v);
+        if (e.dict)
+            for (const Entry& sub : e.dict->entries()) n += valueCount(sub);
+        return n;
+    }
+
     Lexer lexer_;
     std::vector<Dictionary*> scopes_;
     int includeDepth_ = 0;
     bool asWritten_ = false;
     int inList_ = 0;
+    int nesting_ = 0;
+    std::size_t expanded_ = 0;
 };
 
 Dictionary Dictionary::parse(std::string_view text, const std::string& fileName)

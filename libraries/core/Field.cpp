@@ -7,10 +7,18 @@
 #include <cstring>
 #include <iomanip>
 #include <sstream>
+#include <unistd.h>
 
 namespace periSlide {
 
 namespace {
+
+/// The machine's memory in bytes (0 when the system does not say).
+std::uint64_t physicalMemoryBytes()
+{
+    const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+    return pages > 0 && pageSize > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(pageSize) : 0;
+}
 
 static_assert(sizeof(double) == 8 && sizeof(label) == 8, "binary fields assume 64-bit scalars and labels");
 
@@ -226,29 +234,43 @@ template <class T> std::vector<T> readField(const std::filesystem::path& path)
     }
     if (n < 0) throw InputError(sizeToken.where, "expected the number of values, found " + sizeToken.describe());
 
-    std::vector<T> values(static_cast<std::size_t>(n));
     const Token& open = lexer.peek();
     if (open.isPunctuation('{')) {
-        // N{value}: a uniform field.
+        // N{value}: a uniform field. Any N can be meant, but not more than the machine can hold.
+        const std::uint64_t memory = physicalMemoryBytes();
+        if (memory > 0 && static_cast<std::uint64_t>(n) > memory / sizeof(T))
+            throw InputError(sizeToken.where, "the uniform field declares " + std::to_string(n) + " values, " +
+                                                  std::to_string(sizeof(T)) + " bytes each: more than the " +
+                                                  std::to_string(memory) + " bytes of this machine's memory");
         lexer.next();
         T v = readAsciiItem<T>(lexer);
         expectPunctuation(lexer, '}', "to close the uniform field N{...}");
-        std::fill(values.begin(), values.end(), v);
-        return values;
+        return std::vector<T>(static_cast<std::size_t>(n), v);
     }
     SourceLocation openedAt = open.where;
     expectPunctuation(lexer, '(', "to open the field data");
+    const std::size_t begin = lexer.position();
+    const std::size_t rest = text.size() - std::min(text.size(), begin);
     if (format == WriteFormat::binary) {
+        // N items and the ')' must lie in the rest of the text (compared by division: N times the
+        // item's bytes can overflow).
         constexpr std::size_t itemBytes = FieldTraits<T>::nComponents * 8;
-        std::size_t begin = lexer.position();
-        std::size_t bytes = static_cast<std::size_t>(n) * itemBytes;
-        if (begin + bytes + 1 > text.size() || text[begin + bytes] != ')')
+        if (rest == 0 || static_cast<std::uint64_t>(n) > (rest - 1) / itemBytes ||
+            text[begin + static_cast<std::size_t>(n) * itemBytes] != ')')
             throw InputError(openedAt, "binary field data is shorter than the " + std::to_string(n) +
                                            " values the header declares, or not followed by ')'");
+        const std::size_t bytes = static_cast<std::size_t>(n) * itemBytes;
+        std::vector<T> values(static_cast<std::size_t>(n));
         for (std::size_t i = 0; i < values.size(); ++i) fromRawBytes(text.data() + begin + i * itemBytes, values[i]);
         lexer.seek(begin + bytes + 1);
         return values;
     }
+    // In ascii each value takes a digit and a separator per component at least: a count beyond
+    // what the rest of the file can hold is refused before anything is allocated for it.
+    if (static_cast<std::uint64_t>(n) > rest / (2 * FieldTraits<T>::nComponents))
+        throw InputError(sizeToken.where, "the field declares " + std::to_string(n) + " values, but the " + std::to_string(rest) +
+                                              " bytes after its '(' cannot hold them (truncated file?)");
+    std::vector<T> values(static_cast<std::size_t>(n));
     for (std::size_t i = 0; i < values.size(); ++i) {
         if (lexer.peek().isPunctuation(')'))
             throw InputError(lexer.peek().where, "the field holds " + std::to_string(i) + " values, but declares " +

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
+#include <limits>
 #include <cmath>
 #include <cstdlib>
 #include <regex>
@@ -93,6 +95,20 @@ void readValues(const std::filesystem::path& file, const std::vector<std::string
     }
 }
 
+/// The longest header line a PEER file is read with.
+constexpr std::size_t maxHeaderLine = 512;
+
+/// NPTS of line 4 (digits only, matched by the caller), refused where it does not fit a long.
+long parseCount(const std::filesystem::path& file, const std::string& digits)
+{
+    long n = 0;
+    const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
+    if (ec != std::errc() || ptr != digits.data() + digits.size())
+        throw InputError(at(file, 3, 1), "NPTS=" + digits + " is not a number of points (at most " +
+                                             std::to_string(std::numeric_limits<long>::max()) + ")");
+    return n;
+}
+
 std::vector<std::string> splitCommas(const std::string& s)
 {
     std::vector<std::string> parts;
@@ -177,17 +193,22 @@ GroundMotionRecord readPeerRecord(const std::filesystem::path& file)
     long npts = -1;
     {
         const std::string& l4 = lines[3];
+        // PEER's line 4 is some 80 characters; the regular expressions below recurse once per
+        // character (libstdc++), so a long garbage line would overflow the stack.
+        if (l4.size() > maxHeaderLine)
+            throw InputError(at(file, 3, 1), "line 4 is " + std::to_string(l4.size()) + " characters long, more than the " +
+                                                 std::to_string(maxHeaderLine) + " of a PEER header line ('NPTS= n, DT= dt SEC')");
         static const std::regex nga(R"(NPTS\s*=\s*(\d+)\s*,?\s*DT\s*=\s*([-+0-9.EeDd]+)\s*(SEC)?\s*,?\s*(.*))",
                                     std::regex::icase);
         static const std::regex old(R"(^\s*(\d+)\s+([-+0-9.Ee]+)\s+NPTS\s*,\s*DT\s*(.*))", std::regex::icase);
         std::smatch m;
         std::string dtText, note;
         if (std::regex_search(l4, m, nga)) {
-            npts = std::stol(m[1].str());
+            npts = parseCount(file, m[1].str());
             dtText = m[2].str();
             note = trim(m[4].str());
         } else if (std::regex_search(l4, m, old)) {
-            npts = std::stol(m[1].str());
+            npts = parseCount(file, m[1].str());
             dtText = m[2].str();
             note = trim(m[3].str());
         } else {
