@@ -711,8 +711,19 @@ bool needsQuotes(const std::string& w)
 }
 } // namespace
 
-void writeValue(std::ostream& os, const Value& v, int level)
+namespace {
+void writeValueAfter(std::ostream& os, const Value& v, int level, const Value* previous);
+}
+
+void writeValue(std::ostream& os, const Value& v, int level) { writeValueAfter(os, v, level, nullptr); }
+
+namespace {
+/// Writes v; `previous` is the value written just before it in the same stream or list. A list
+/// after a number is written in brackets: `3 (a b)` would read back as the sized list 3(...).
+void writeValueAfter(std::ostream& os, const Value& v, int level, const Value* previous)
 {
+    const bool afterNumber = previous && previous->kind == Value::Kind::Number;
+    const char open = afterNumber ? '[' : '(', close = afterNumber ? ']' : ')';
     switch (v.kind) {
     case Value::Kind::Word:
         if (needsQuotes(v.text)) os << '"' << v.text << '"';
@@ -733,23 +744,23 @@ void writeValue(std::ostream& os, const Value& v, int level)
             return x.kind == Value::Kind::List || x.kind == Value::Kind::Dictionary;
         });
         if (!nested || v.items.size() <= 1) {
-            os << '(';
+            os << open;
             for (std::size_t i = 0; i < v.items.size(); ++i) {
                 if (i) os << ' ';
-                writeValue(os, v.items[i], level);
+                writeValueAfter(os, v.items[i], level, i ? &v.items[i - 1] : nullptr);
             }
-            os << ')';
+            os << close;
         } else {
             os << "\n";
             indent(os, level);
-            os << "(\n";
-            for (const auto& item : v.items) {
+            os << open << "\n";
+            for (std::size_t i = 0; i < v.items.size(); ++i) {
                 indent(os, level + 1);
-                writeValue(os, item, level + 1);
+                writeValueAfter(os, v.items[i], level + 1, i ? &v.items[i - 1] : nullptr);
                 os << "\n";
             }
             indent(os, level);
-            os << ')';
+            os << close;
         }
         break;
     }
@@ -764,6 +775,7 @@ void writeValue(std::ostream& os, const Value& v, int level)
         break;
     }
 }
+} // namespace
 
 void Dictionary::write(std::ostream& os, int level) const
 {
@@ -783,7 +795,7 @@ void Dictionary::write(std::ostream& os, int level) const
         os << std::string(pad, ' ');
         for (std::size_t i = 0; i < e.values.size(); ++i) {
             if (i) os << ' ';
-            writeValue(os, e.values[i], level);
+            writeValueAfter(os, e.values[i], level, i ? &e.values[i - 1] : nullptr);
         }
         os << ";\n";
     }

@@ -81,3 +81,33 @@ TEST(FuzzRegression, fieldReaderRefusesEachReproducerAsEveryType)
         expectInputError([&] { (void)readField<SymmTensor>(copy); }, copy, "readField<SymmTensor>");
     }
 }
+
+// dictionaryFuzzer also writes what parsed and reads it back: the inputs in roundTrip/ once gave a
+// text that did not read back (`1 [a b]` written as `1 (a b)`, a sized list of 1 holding 2).
+TEST(FuzzRegression, writtenDictionaryReadsBackToTheSameText)
+{
+    std::size_t n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(test::sourceDir() / "tests/fuzz/regressions/dictionaryFuzzer/roundTrip")) {
+        const std::string text = bytesOf(e.path());
+        std::ostringstream first, second;
+        Dictionary::parse(text, e.path().string()).write(first);
+        ASSERT_NO_THROW(Dictionary::parse(first.str(), "written").write(second)) << e.path() << ":\n" << first.str();
+        EXPECT_EQ(first.str(), second.str()) << e.path();
+        ++n;
+    }
+    EXPECT_GT(n, 0u);
+}
+
+TEST(FuzzRegression, numberBeforeListIsWrittenSoThatItReadsBackAsTwoValues)
+{
+    const Dictionary d = Dictionary::parse("a 2 [x y z];\nb (1 [4 5] 6);\n");
+    std::ostringstream os;
+    d.write(os);
+    const Dictionary again = Dictionary::parse(os.str());
+    ASSERT_EQ(again.entry("a").values.size(), 2u) << os.str();
+    EXPECT_EQ(again.entry("a").values[0].text, "2");
+    EXPECT_EQ(again.entry("a").values[1].items.size(), 3u);
+    const Value& b = again.entry("b").values.at(0);
+    ASSERT_EQ(b.items.size(), 3u) << os.str();
+    EXPECT_EQ(b.items[1].items.size(), 2u);
+}
