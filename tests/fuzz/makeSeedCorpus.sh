@@ -7,7 +7,8 @@
 #   recordFuzzer           the PEER records of $PERISLIDE_SHARED_DIR/data/ground-motions (default:
 #                          ../shared beside the source tree), linked, never copied into the
 #                          repository, plus two-column and value-list examples
-# The regression inputs of tests/fuzz/regressions/<target>/ are added too.
+# The reproducers of tests/fuzz/regressions/ are not seeds: the suites test them, and mutating
+# them (a second of copying each, under the sanitizers) would slow the search down.
 set -eu
 [ $# -eq 1 ] || { echo "Usage: makeSeedCorpus.sh DIR" >&2; exit 1; }
 here=$(cd "$(dirname "$0")" && pwd)
@@ -85,10 +86,6 @@ else
     echo "makeSeedCorpus.sh: no $shared/data/ground-motions; recordFuzzer seeds without PEER records" >&2
 fi
 
-# The crash reproducers kept as regression inputs.
-for t in dictionaryFuzzer fieldFuzzer timeSeriesTableFuzzer recordFuzzer; do
-    [ -d "$here/regressions/$t" ] && cp "$here/regressions/$t"/* "$out/$t/" 2>/dev/null || true
-done
 for t in dictionaryFuzzer fieldFuzzer timeSeriesTableFuzzer recordFuzzer; do
     echo "makeSeedCorpus.sh: $t: $(ls "$out/$t" | wc -l) seeds"
 done
