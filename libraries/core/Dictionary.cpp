@@ -703,6 +703,8 @@ void indent(std::ostream& os, int level)
 bool needsQuotes(const std::string& w)
 {
     if (w.empty()) return true;
+    // A comment mark would read back as a comment, a leading # or $ as a directive or substitution.
+    if (w.find("//") != std::string::npos || w.find("/*") != std::string::npos || w[0] == '#' || w[0] == '$') return true;
     for (char c : w)
         if (std::isspace(static_cast<unsigned char>(c)) || c == '"' || c == ';' || c == '{' || c == '}' || c == '(' ||
             c == ')' || c == '[' || c == ']')
@@ -716,6 +718,11 @@ void writeValueAfter(std::ostream& os, const Value& v, int level, const Value* p
 }
 
 void writeValue(std::ostream& os, const Value& v, int level) { writeValueAfter(os, v, level, nullptr); }
+
+namespace {
+/// A key as it reads back: quoted (a string key) where a bare word would not.
+void writeKey(std::ostream& os, const std::string& key) { writeValue(os, needsQuotes(key) ? Value::string(key) : Value::word(key)); }
+} // namespace
 
 namespace {
 /// Writes v; `previous` is the value written just before it in the same stream or list. A list
@@ -782,7 +789,8 @@ void Dictionary::write(std::ostream& os, int level) const
     for (const auto& e : entries_) {
         indent(os, level);
         if (e.isDictionary()) {
-            os << e.key << "\n";
+            writeKey(os, e.key);
+            os << "\n";
             indent(os, level);
             os << "{\n";
             e.dict->write(os, level + 1);
@@ -790,7 +798,7 @@ void Dictionary::write(std::ostream& os, int level) const
             os << "}\n";
             continue;
         }
-        os << e.key;
+        writeKey(os, e.key);
         std::size_t pad = e.key.size() < 15 ? 16 - e.key.size() : 1;
         os << std::string(pad, ' ');
         for (std::size_t i = 0; i < e.values.size(); ++i) {

@@ -83,7 +83,8 @@ TEST(FuzzRegression, fieldReaderRefusesEachReproducerAsEveryType)
 }
 
 // dictionaryFuzzer also writes what parsed and reads it back: the inputs in roundTrip/ once gave a
-// text that did not read back (`1 [a b]` written as `1 (a b)`, a sized list of 1 holding 2).
+// text that did not read back (`1 [a b]` written as `1 (a b)`, a sized list of 1 holding 2; a
+// key holding a comment mark written bare).
 TEST(FuzzRegression, writtenDictionaryReadsBackToTheSameText)
 {
     std::size_t n = 0;
@@ -110,4 +111,15 @@ TEST(FuzzRegression, numberBeforeListIsWrittenSoThatItReadsBackAsTwoValues)
     const Value& b = again.entry("b").values.at(0);
     ASSERT_EQ(b.items.size(), 3u) << os.str();
     EXPECT_EQ(b.items[1].items.size(), 2u);
+}
+
+TEST(FuzzRegression, keysAndWordsThatABareWordWouldNotReadBackAreQuoted)
+{
+    const Dictionary d = Dictionary::parse("\"x // y\" 1;\n\"#include\" 2;\n\"$a\" (\"/*w\");\n\"a b\" { c 3; }\n");
+    std::ostringstream os;
+    d.write(os);
+    const Dictionary again = Dictionary::parse(os.str());
+    EXPECT_EQ(again.keys(), (std::vector<std::string>{"x // y", "#include", "$a", "a b"})) << os.str();
+    EXPECT_EQ(again.get<std::vector<std::string>>("$a"), std::vector<std::string>{"/*w"});
+    EXPECT_EQ(again.subDict("a b").get<int>("c"), 3);
 }
