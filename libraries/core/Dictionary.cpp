@@ -32,6 +32,7 @@ public:
     /// Parse entries into `dict` until '}' (when `braced`) or the end of the input.
     void parseBody(Dictionary& dict, bool braced, const SourceLocation& openedAt)
     {
+        if (braced) enterNested(openedAt);
         scopes_.push_back(&dict);
         if (asWritten_) dict.body_.begin = dict.body_.lastItemEnd = lexer_.position();
         while (true) {
@@ -53,6 +54,7 @@ public:
             if (asWritten_) dict.body_.lastItemEnd = lexer_.position();
         }
         scopes_.pop_back();
+        if (braced) --nesting_;
     }
 
 private:
@@ -85,6 +87,9 @@ private:
             expect(';', "after '" + keyToken.text + "'");
             if (!source.isDictionary())
                 throw InputError(keyToken.where, "'" + keyToken.text + "' at keyword position must name a dictionary");
+            std::size_t n = 0;
+            for (const Entry& e : source.dict->entries()) n += valueCount(e);
+            spendExpansion(n, keyToken);
             for (const Entry& e : source.dict->entries()) dict.insert(e.clone());
             return;
         }
@@ -144,7 +149,10 @@ private:
         // against the same enclosing scopes.
         std::vector<Dictionary*> outer(scopes_.begin(), scopes_.end() - 1);
         DictionaryParser included(text, target.string(), outer, includeDepth_ + 1);
+        included.nesting_ = nesting_;
+        included.expanded_ = expanded_;
         included.parseBody(dict, false, SourceLocation{target.string(), 1, 1});
+        expanded_ = included.expanded_;
     }
 
     /// Append one value item (a token, a list, a substitution) to `out`.
@@ -179,6 +187,7 @@ private:
         case Token::Kind::Word: {
             if (!asWritten_ && t.text.size() > 1 && t.text[0] == '$') {
                 const Entry& source = resolve(t);
+                spendExpansion(valueCount(source), t);
                 if (source.isDictionary()) {
                     Value v;
                     v.kind = Value::Kind::Dictionary;
@@ -229,6 +238,7 @@ private:
 
     Value parseList(const Token& open, char close)
     {
+        enterNested(open.where);
         Value list;
         list.kind = Value::Kind::List;
         list.where = open.where;
@@ -251,6 +261,7 @@ private:
             appendItem(list.items);
         }
         --inList_;
+        --nesting_;
         return list;
     }
 
@@ -268,6 +279,9 @@ private:
             list.kind = Value::Kind::List;
             list.where = sizeToken.where;
             if (one.size() != 1) throw InputError(sizeToken.where, "a uniform list N{...} holds exactly one value");
+            const std::size_t each = valueCount(one.front());
+            if (n > maxExpandedValues / each) spendExpansion(maxExpandedValues + 1, sizeToken);
+            spendExpansion(n * each, sizeToken);
             list.items.assign(n, one.front());
             return list;
         }
@@ -336,11 +350,51 @@ private:
         throw InputError(t.where, msg);
     }
 
+    // Limits that keep a malformed or malicious text from exhausting the stack (the parser
+    // recurses once per level) or the memory (N{...} and $name copy values: each doubling
+    // `b ($a $a);` line doubles the size). Real dictionaries stay far below both.
+    static constexpr int maxNesting = 64;
+    static constexpr std::size_t maxExpandedValues = 100'000;
+
+    void enterNested(const SourceLocation& where)
+    {
+        if (++nesting_ > maxNesting)
+            throw InputError(where, "lists and dictionaries nested more than " + std::to_string(maxNesting) + " deep");
+    }
+
+    /// Counts the values that a substitution or a uniform list copies against the budget.
+    void spendExpansion(std::size_t n, const Token& at)
+    {
+        expanded_ += std::min(n, maxExpandedValues + 1);
+        if (expanded_ > maxExpandedValues)
+            throw InputError(at.where, "substitutions and uniform lists N{...} expand to more than " +
+                                           std::to_string(maxExpandedValues) + " values (at " + at.describe() + ")");
+    }
+
+    static std::size_t valueCount(const Value& v)
+    {
+        std::size_t n = 1;
+        for (const Value& item : v.items) n += valueCount(item);
+        if (v.dict)
+            for (const Entry& e : v.dict->entries()) n += valueCount(e);
+        return n;
+    }
+    static std::size_t valueCount(const Entry& e)
+    {
+        std::size_t n = 1;
+        for (const Value& v : e.values) n += valueCount(v);
+        if (e.dict)
+            for (const Entry& sub : e.dict->entries()) n += valueCount(sub);
+        return n;
+    }
+
     Lexer lexer_;
     std::vector<Dictionary*> scopes_;
     int includeDepth_ = 0;
     bool asWritten_ = false;
     int inList_ = 0;
+    int nesting_ = 0;
+    std::size_t expanded_ = 0;
 };
 
 Dictionary Dictionary::parse(std::string_view text, const std::string& fileName)
@@ -690,6 +744,8 @@ void indent(std::ostream& os, int level)
 bool needsQuotes(const std::string& w)
 {
     if (w.empty()) return true;
+    // A comment mark would read back as a comment, a leading # or $ as a directive or substitution.
+    if (w.find("//") != std::string::npos || w.find("/*") != std::string::npos || w[0] == '#' || w[0] == '$') return true;
     for (char c : w)
         if (std::isspace(static_cast<unsigned char>(c)) || c == '"' || c == ';' || c == '{' || c == '}' || c == '(' ||
             c == ')' || c == '[' || c == ']')
@@ -698,8 +754,24 @@ bool needsQuotes(const std::string& w)
 }
 } // namespace
 
-void writeValue(std::ostream& os, const Value& v, int level)
+namespace {
+void writeValueAfter(std::ostream& os, const Value& v, int level, const Value* previous);
+}
+
+void writeValue(std::ostream& os, const Value& v, int level) { writeValueAfter(os, v, level, nullptr); }
+
+namespace {
+/// A key as it reads back: quoted (a string key) where a bare word would not.
+void writeKey(std::ostream& os, const std::string& key) { writeValue(os, needsQuotes(key) ? Value::string(key) : Value::word(key)); }
+} // namespace
+
+namespace {
+/// Writes v; `previous` is the value written just before it in the same stream or list. A list
+/// after a number is written in brackets: `3 (a b)` would read back as the sized list 3(...).
+void writeValueAfter(std::ostream& os, const Value& v, int level, const Value* previous)
 {
+    const bool afterNumber = previous && previous->kind == Value::Kind::Number;
+    const char open = afterNumber ? '[' : '(', close = afterNumber ? ']' : ')';
     switch (v.kind) {
     case Value::Kind::Word:
         if (needsQuotes(v.text)) os << '"' << v.text << '"';
@@ -720,23 +792,23 @@ void writeValue(std::ostream& os, const Value& v, int level)
             return x.kind == Value::Kind::List || x.kind == Value::Kind::Dictionary;
         });
         if (!nested || v.items.size() <= 1) {
-            os << '(';
+            os << open;
             for (std::size_t i = 0; i < v.items.size(); ++i) {
                 if (i) os << ' ';
-                writeValue(os, v.items[i], level);
+                writeValueAfter(os, v.items[i], level, i ? &v.items[i - 1] : nullptr);
             }
-            os << ')';
+            os << close;
         } else {
             os << "\n";
             indent(os, level);
-            os << "(\n";
-            for (const auto& item : v.items) {
+            os << open << "\n";
+            for (std::size_t i = 0; i < v.items.size(); ++i) {
                 indent(os, level + 1);
-                writeValue(os, item, level + 1);
+                writeValueAfter(os, v.items[i], level + 1, i ? &v.items[i - 1] : nullptr);
                 os << "\n";
             }
             indent(os, level);
-            os << ')';
+            os << close;
         }
         break;
     }
@@ -751,13 +823,15 @@ void writeValue(std::ostream& os, const Value& v, int level)
         break;
     }
 }
+} // namespace
 
 void Dictionary::write(std::ostream& os, int level) const
 {
     for (const auto& e : entries_) {
         indent(os, level);
         if (e.isDictionary()) {
-            os << e.key << "\n";
+            writeKey(os, e.key);
+            os << "\n";
             indent(os, level);
             os << "{\n";
             e.dict->write(os, level + 1);
@@ -765,12 +839,12 @@ void Dictionary::write(std::ostream& os, int level) const
             os << "}\n";
             continue;
         }
-        os << e.key;
+        writeKey(os, e.key);
         std::size_t pad = e.key.size() < 15 ? 16 - e.key.size() : 1;
         os << std::string(pad, ' ');
         for (std::size_t i = 0; i < e.values.size(); ++i) {
             if (i) os << ' ';
-            writeValue(os, e.values[i], level);
+            writeValueAfter(os, e.values[i], level, i ? &e.values[i - 1] : nullptr);
         }
         os << ";\n";
     }

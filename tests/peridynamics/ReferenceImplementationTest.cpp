@@ -39,7 +39,7 @@ namespace {
 std::unique_ptr<ConstitutiveModel> weakSoil()
 {
     return std::make_unique<DruckerPrager>(Dictionary::parse(
-        "model DruckerPrager; rho 2000; E 20e6; nu 0.3; cohesion 500; frictionAngle 20; dilationAngle 5; beta -1;"));
+        "model druckerPrager; rho 2000; E 20e6; nu 0.3; cohesion 500; frictionAngle 20; dilationAngle 5; beta -1;"));
 }
 
 template <int Dim> ParticleCloud lattice()
@@ -206,16 +206,16 @@ TEST(ReferenceImplementation, WholeRunGivesTheSameDisplacements)
                         PeridynamicProperties::Implementation::reference);
         }
         ExplicitSolver<2> solver(cloud, p, std::make_unique<DruckerPrager>(Dictionary::parse(
-            "model DruckerPrager; rho 2000; E 20e6; nu 0.3; cohesion 5e3; frictionAngle 20; dilationAngle 5; beta -1;")),
+            "model druckerPrager; rho 2000; E 20e6; nu 0.3; cohesion 5e3; frictionAngle 20; dilationAngle 5; beta -1;")),
                                  g);
         const auto d = Dictionary::parse("type criticalStretch; criticalStretch 0.01;");
-        solver.failure = MaterialFailure<2>(solver.model(), BondFailureRegistry::create("criticalStretch", d.where(), "criterion", d,
+        solver.setup().failure = MaterialFailure<2>(solver.model(), BondFailureRegistry::create("criticalStretch", d.where(), "criterion", d,
                                                                                         BondFailureContext{}),
                                             true);
         std::vector<label> base;
         for (std::size_t i = 0; i < cloud.size(); ++i)
             if (cloud.positions[i].y() < dx) base.push_back(static_cast<label>(i));
-        solver.boundaryConditions.addFixed(base);
+        solver.setup().boundaryConditions.addFixed(base);
         auto& s = solver.state();
         for (std::size_t i = 0; i < cloud.size(); ++i) s.v[i].x() = 0.3 * std::pow(cloud.positions[i].y() / (8 * dx), 2);
         solver.initialiseAccelerations(g);
