@@ -321,6 +321,16 @@ private:
             }
             if (e) return *e;
         }
+        // An entry whose ';' is missing runs on over the next: `dx 0.49` then `twoRows 1.0;` makes
+        // dx hold (0.49 twoRows 1.0) and twoRows undefined. The missing ';' is the error to name.
+        for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
+            for (const auto& e : (*it)->entries())
+                for (std::size_t k = 1; k < e.values.size(); ++k)
+                    if (e.values[k].kind == Value::Kind::Word && e.values[k].text == name)
+                        throw InputError(e.values[k - 1].where, "keyword '" + e.key + "': a ';' is missing after " + e.values[k - 1].describe() +
+                                                                    ": the entry runs on over '" + name + "' (line " +
+                                                                    std::to_string(e.values[k].where.line) + "), so that " + t.text +
+                                                                    " at line " + std::to_string(t.where.line) + " is undefined");
         std::vector<std::string> known;
         for (const Dictionary* d : scopes_)
             for (const auto& k : d->keys()) known.push_back(k);
@@ -820,7 +830,38 @@ const Value& singleValue(const Dictionary& d, const Entry& e)
     return e.values.front();
 }
 
+void checkRange(const Value& v, const Range& range, const std::string& context)
+{
+    if (v.kind == Value::Kind::List) {
+        for (std::size_t i = 0; i < v.items.size(); ++i) checkRange(v.items[i], range, context + " (item " + std::to_string(i) + ")");
+        return;
+    }
+    if (v.kind != Value::Kind::Number) return; // the conversion has reported it
+    const double x = ValueConverter<double>::from(v, context);
+    if (!range.contains(x)) throw InputError(v.where, context + " must be " + range.describe() + ", not " + v.text);
+}
+
 } // namespace detail
+
+bool Range::contains(double x) const
+{
+    if (!std::isfinite(x)) return false;
+    if (hasLow_ && (lowOpen_ ? !(x > low_) : !(x >= low_))) return false;
+    if (hasHigh_ && (highOpen_ ? !(x < high_) : !(x <= high_))) return false;
+    return true;
+}
+
+std::string Range::describe() const
+{
+    std::string s;
+    if (hasLow_ && hasHigh_)
+        s = std::string("in ") + (lowOpen_ ? "(" : "[") + formatNumber(low_) + ", " + formatNumber(high_) + (highOpen_ ? ")" : "]");
+    else if (hasLow_ && low_ == 0 && lowOpen_) s = "positive (> 0)";
+    else if (hasLow_) s = (lowOpen_ ? "> " : ">= ") + formatNumber(low_);
+    else if (hasHigh_) s = (highOpen_ ? "< " : "<= ") + formatNumber(high_);
+    else s = "a finite number";
+    return meaning_.empty() ? s : s + " " + meaning_;
+}
 
 double ValueConverter<double>::from(const Value& v, const std::string& context)
 {
@@ -831,6 +872,9 @@ double ValueConverter<double>::from(const Value& v, const std::string& context)
     if (first != last && *first == '+') ++first;
     auto [ptr, ec] = std::from_chars(first, last, x);
     if (ec != std::errc() || ptr != last) detail::throwConversion(v, context, "a number");
+    // nan and inf read as numbers, but no input of PeriSlide means them (a deltaT nan would
+    // silently become the stable step, an endTime inf a run of no step).
+    if (!std::isfinite(x)) detail::throwConversion(v, context, "a finite number");
     return x;
 }
 

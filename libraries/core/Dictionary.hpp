@@ -6,6 +6,9 @@
 // Typed look-ups (get<T>, getOrDefault<T>) convert values and report errors with file:line:column.
 // A dictionary remembers which keys the application asked for, so that after reading it can
 // report every key it did not use (checkAllKeysUsed): a typo is never silently ignored.
+// Every number read is finite (nan and inf are refused where they are read); get<T>(key, range)
+// and getOrDefault<T>(key, fallback, range) also check the value against a Range (positive,
+// nonNegative, atLeast, inRange, ...), and the error names file:line, the key and the range.
 
 #include "core/Error.hpp"
 #include "core/Token.hpp"
@@ -67,6 +70,34 @@ struct BodyExtent {
     std::size_t begin = 0, end = 0, lastItemEnd = 0;
 };
 
+/// The numbers a key may hold: an interval, each end open or closed (or absent). Every number read
+/// from a dictionary is finite, so `finite()` is the interval of all numbers.
+class Range {
+public:
+    static Range finite() { return {}; }
+    static Range positive() { return Range().above(0); }    // (0, inf)
+    static Range nonNegative() { return Range().atLeastBound(0); } // [0, inf)
+    static Range atLeast(double lo) { return Range().atLeastBound(lo); } // [lo, inf); for counts atLeast(1)
+    static Range inRange(double lo, double hi) { return Range().atLeastBound(lo).atMostBound(hi); } // [lo, hi]
+    /// Open ends, e.g. Range::inRange(0, 90).openAbove() for [0, 90).
+    Range openBelow() const { Range r = *this; r.lowOpen_ = true; return r; }
+    Range openAbove() const { Range r = *this; r.highOpen_ = true; return r; }
+    /// Words that follow the range in messages, e.g. "degrees" or "(the lattice spacing, m)".
+    Range meaning(std::string m) const { Range r = *this; r.meaning_ = std::move(m); return r; }
+
+    bool contains(double x) const;
+    /// As messages write it: "positive (> 0)", ">= 1", "in [0, 90)".
+    std::string describe() const;
+
+private:
+    Range above(double lo) const { Range r = *this; r.low_ = lo; r.hasLow_ = true; r.lowOpen_ = true; return r; }
+    Range atLeastBound(double lo) const { Range r = *this; r.low_ = lo; r.hasLow_ = true; return r; }
+    Range atMostBound(double hi) const { Range r = *this; r.high_ = hi; r.hasHigh_ = true; return r; }
+    double low_ = 0, high_ = 0;
+    bool hasLow_ = false, hasHigh_ = false, lowOpen_ = false, highOpen_ = false;
+    std::string meaning_;
+};
+
 /// One `key ...;` entry or `key { ... }` sub-dictionary.
 struct Entry {
     std::string key;
@@ -119,6 +150,10 @@ public:
     template <class T> T get(const std::string& key) const;
     /// As get<T>, or `fallback` when the key is absent (a present but malformed value is an error).
     template <class T> T getOrDefault(const std::string& key, const T& fallback) const;
+    /// As get<T> and getOrDefault<T>, every number of the value (each item of a list or vector)
+    /// also in `range`; the fallback is not checked (it may mean "not given", e.g. -1).
+    template <class T> T get(const std::string& key, const Range& range) const;
+    template <class T> T getOrDefault(const std::string& key, const T& fallback, const Range& range) const;
     /// A word that must be one of `allowed`; the error lists them.
     std::string getWord(const std::string& key, const std::vector<std::string>& allowed) const;
     std::string getWordOrDefault(const std::string& key, const std::string& fallback,
@@ -209,6 +244,8 @@ std::int64_t toInteger(const Value& v, const std::string& context);
 const std::vector<Value>& listItems(const Value& v, const std::string& context);
 std::string keyContext(const Dictionary& d, const std::string& key);
 const Value& singleValue(const Dictionary& d, const Entry& e);
+/// Every number in v (recursively through lists) in `range`, else an InputError at that number.
+void checkRange(const Value& v, const Range& range, const std::string& context);
 } // namespace detail
 
 template <class T>
@@ -284,6 +321,23 @@ template <class T> T Dictionary::getOrDefault(const std::string& key, const T& f
     markUsed(key);
     if (!findEntry(key)) return fallback;
     return get<T>(key);
+}
+
+template <class T> T Dictionary::get(const std::string& key, const Range& range) const
+{
+    const Entry& e = entry(key);
+    const Value& v = detail::singleValue(*this, e);
+    const std::string context = detail::keyContext(*this, key);
+    T x = ValueConverter<T>::from(v, context);
+    detail::checkRange(v, range, context);
+    return x;
+}
+
+template <class T> T Dictionary::getOrDefault(const std::string& key, const T& fallback, const Range& range) const
+{
+    markUsed(key);
+    if (!findEntry(key)) return fallback;
+    return get<T>(key, range);
 }
 
 template <class T> void Dictionary::setValue(const std::string& key, const T& value)

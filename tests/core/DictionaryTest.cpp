@@ -301,3 +301,51 @@ TEST(Dictionary, AsWrittenRecordsWhereEachEntryIsWritten)
     EXPECT_EQ(d.bodyExtent().lastItemEnd, text.size() - 1);
     EXPECT_EQ(d.bodyExtent().end, text.size());
 }
+
+TEST(Dictionary, NonFiniteNumbersAreRefusedWhereTheyAreRead)
+{
+    const Dictionary d = Dictionary::parse("a nan;\nb inf;\nc -inf;\nv (1 nan);\nn 3;\n", "f");
+    for (const char* key : {"a", "b", "c"}) {
+        const std::string msg = errorOf([&] { d.get<double>(key); });
+        EXPECT_NE(msg.find("f:" + std::to_string(key[0] - 'a' + 1) + ":3: keyword '" + key + "' in 'f': expected a finite number"),
+                  std::string::npos) << msg;
+    }
+    EXPECT_NE(errorOf([&] { d.get<Eigen::Vector2d>("v"); }).find("f:4:6:"), std::string::npos);
+    EXPECT_EQ(d.get<double>("n"), 3.0);
+}
+
+TEST(Dictionary, RangedReadsNameTheKeyTheLineAndTheRange)
+{
+    const Dictionary d = Dictionary::parse("zero 0;\nneg -2;\nangle 90;\ncount 0;\nlist (1 2 -1);\nok 45;\n", "dict");
+    // Each bound checked on both sides of it: the values on the bound, just inside and outside.
+    EXPECT_NE(errorOf([&] { d.get<double>("zero", Range::positive()); }).find("dict:1:6: keyword 'zero' in 'dict' must be positive (> 0), not 0"),
+              std::string::npos);
+    EXPECT_EQ(d.get<double>("zero", Range::nonNegative()), 0.0);
+    EXPECT_NE(errorOf([&] { d.get<double>("neg", Range::nonNegative()); }).find("dict:2:5: keyword 'neg' in 'dict' must be >= 0, not -2"),
+              std::string::npos);
+    EXPECT_EQ(d.get<double>("neg", Range::finite()), -2.0);
+    EXPECT_EQ(d.get<double>("angle", Range::inRange(0, 90)), 90.0);
+    EXPECT_NE(errorOf([&] { d.get<double>("angle", Range::inRange(0, 90).openAbove().meaning("(degrees)")); })
+                  .find("dict:3:7: keyword 'angle' in 'dict' must be in [0, 90) (degrees), not 90"),
+              std::string::npos);
+    EXPECT_EQ(d.get<double>("ok", Range::inRange(0, 90).openAbove()), 45.0);
+    EXPECT_NE(errorOf([&] { d.get<int>("count", Range::atLeast(1)); }).find("dict:4:7: keyword 'count' in 'dict' must be >= 1, not 0"),
+              std::string::npos);
+    // A list: the item out of range is named, at its own column.
+    EXPECT_NE(errorOf([&] { d.get<std::vector<double>>("list", Range::nonNegative()); }).find("dict:5:11: keyword 'list' in 'dict' (item 2) must be >= 0, not -1"),
+              std::string::npos);
+    // The fallback is not checked (it may mean "not given"); a present value is.
+    EXPECT_EQ(d.getOrDefault<double>("absent", -1.0, Range::positive()), -1.0);
+    EXPECT_NE(errorOf([&] { d.getOrDefault<double>("zero", 1.0, Range::positive()); }).find("must be positive"), std::string::npos);
+    EXPECT_NE(errorOf([&] { d.get<double>("neg", Range::inRange(-1, 1).openBelow()); }).find("must be in (-1, 1]"), std::string::npos);
+}
+
+TEST(Dictionary, AMissingSemicolonIsReportedWhereItIsMissing)
+{
+    // `b`'s ';' forgotten: b runs on over c, and $c three lines later is undefined.
+    const std::string msg = errorOf([] { Dictionary::parse("a 1;\nb 2\nc 3;\nd 4;\n\ne $c;\n", "dict"); });
+    EXPECT_NE(msg.find("dict:2:3: keyword 'b': a ';' is missing after number 2: the entry runs on over 'c' (line 3), so that $c at line 6 is "
+                       "undefined"),
+              std::string::npos)
+        << msg;
+}

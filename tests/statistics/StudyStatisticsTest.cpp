@@ -140,10 +140,14 @@ TEST(StudyStatistics, OneMemberGroupsWriteNan)
     std::ostringstream log;
     writeStudyStatistics(dir.path(), r, {}, log);
     const Dictionary d = readDictionaryFile(dir.path() / "statistics");
-    EXPECT_TRUE(std::isnan(d.subDict("g1").get<double>("standardDeviation")));
-    EXPECT_TRUE(std::isnan(d.subDict("g1").get<double>("CoV")));
-    const auto ci = d.subDict("g1").subDict("finalRunout").get<std::vector<double>>("meanConfidenceInterval");
-    EXPECT_TRUE(std::isnan(ci[0]) && std::isnan(ci[1]));
+    // (As written: a number PeriSlide reads must be finite, so `nan`, "undefined", is checked as
+    // the word the file holds.)
+    auto written = [&](const Dictionary& g, const std::string& key) { return g.entry(key).values.at(0); };
+    EXPECT_EQ(written(d.subDict("g1"), "standardDeviation").text, "nan");
+    EXPECT_EQ(written(d.subDict("g1"), "CoV").text, "nan");
+    const Value ci = written(d.subDict("g1").subDict("finalRunout"), "meanConfidenceInterval");
+    ASSERT_EQ(ci.items.size(), 2u);
+    EXPECT_TRUE(ci.items[0].text == "nan" && ci.items[1].text == "nan");
     EXPECT_EQ(d.subDict("g1").get<double>("mean"), 4.0);
     EXPECT_DOUBLE_EQ(d.subDict("g2").get<double>("standardDeviation"), std::sqrt(2.0));
     // An ungrouped study has `all` only.
