@@ -3,7 +3,9 @@
 #include "core/AtomicFile.hpp"
 #include "core/Token.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <iomanip>
 #include <sstream>
@@ -159,6 +161,25 @@ std::optional<Dimensions> headerDimensions(const Dictionary& header, const std::
     return d;
 }
 
+template <class T> bool finiteItem(const T& v)
+{
+    if constexpr (std::is_same_v<T, double>) return std::isfinite(v);
+    else if constexpr (std::is_same_v<T, label>) return true;
+    else if constexpr (std::is_same_v<T, Vector3>) return v.allFinite();
+    else return std::all_of(v.component.begin(), v.component.end(), [](double x) { return std::isfinite(x); });
+}
+
+/// A nan or inf in a field read from a file is refused where it is read: a NaN position would
+/// lose the particle's bonds and a NaN cohesion its strength, silently, and both would be copied on.
+template <class T> void requireFiniteItem(const T& v, std::size_t i, std::size_t n, const SourceLocation& where)
+{
+    if (finiteItem(v)) return;
+    std::string text;
+    appendAsciiItem(text, v, 6);
+    throw InputError(where, "entry " + std::to_string(i) + " (counting from 0) of the " + std::to_string(n) + " values is " + text +
+                                ": every value of a field must be a finite number");
+}
+
 } // namespace
 
 template <class T>
@@ -231,7 +252,9 @@ template <class T> std::vector<T> readField(const std::filesystem::path& path)
     if (open.isPunctuation('{')) {
         // N{value}: a uniform field.
         lexer.next();
+        const SourceLocation at = lexer.peek().where;
         T v = readAsciiItem<T>(lexer);
+        requireFiniteItem(v, 0, values.size(), at);
         expectPunctuation(lexer, '}', "to close the uniform field N{...}");
         std::fill(values.begin(), values.end(), v);
         return values;
@@ -245,7 +268,10 @@ template <class T> std::vector<T> readField(const std::filesystem::path& path)
         if (begin + bytes + 1 > text.size() || text[begin + bytes] != ')')
             throw InputError(openedAt, "binary field data is shorter than the " + std::to_string(n) +
                                            " values the header declares, or not followed by ')'");
-        for (std::size_t i = 0; i < values.size(); ++i) fromRawBytes(text.data() + begin + i * itemBytes, values[i]);
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            fromRawBytes(text.data() + begin + i * itemBytes, values[i]);
+            requireFiniteItem(values[i], i, values.size(), {file, 0, 0});
+        }
         lexer.seek(begin + bytes + 1);
         return values;
     }
@@ -253,7 +279,9 @@ template <class T> std::vector<T> readField(const std::filesystem::path& path)
         if (lexer.peek().isPunctuation(')'))
             throw InputError(lexer.peek().where, "the field holds " + std::to_string(i) + " values, but declares " +
                                                      std::to_string(n));
+        const int line = lexer.peek().where.line, column = lexer.peek().where.column;
         values[i] = readAsciiItem<T>(lexer);
+        if (!finiteItem(values[i])) requireFiniteItem(values[i], i, values.size(), {file, line, column});
     }
     Token close = lexer.next();
     if (!close.isPunctuation(')'))

@@ -88,10 +88,10 @@ ParticleCloud readParticleCloud(const Case& c)
     cloud.nDim = props.get<int>("nDim");
     if (cloud.nDim != 2 && cloud.nDim != 3)
         throw InputError(props.valueLocation("nDim"), "nDim must be 2 or 3");
-    cloud.dx = props.get<double>("dx");
+    cloud.dx = props.get<double>("dx", Range::positive().meaning("(m)"));
     cloud.lattice = props.getOrDefault<std::string>("lattice", "square");
     cloud.materialNames = props.getOrDefault<std::vector<std::string>>("materials", {});
-    const auto n = props.get<label>("nParticles");
+    const auto n = props.get<label>("nParticles", Range::nonNegative());
 
     cloud.positions = readField<Vector3>(dir / "positions");
     cloud.volumes = readField<double>(dir / "volume");
@@ -109,6 +109,17 @@ ParticleCloud readParticleCloud(const Case& c)
     checkSize(cloud.volumes.size(), "volume");
     checkSize(cloud.material.size(), "material");
     checkSize(cloud.globalId.size(), "globalId");
+    // A particle's volume is its mass over the density: one of zero or below would weigh nothing or
+    // pull the wrong way.
+    for (std::size_t i = 0; i < cloud.volumes.size(); ++i)
+        if (!(cloud.volumes[i] > 0))
+            throw IOError((dir / "volume").string(), "entry " + std::to_string(i) + " (counting from 0) of the " + std::to_string(cloud.volumes.size()) +
+                                                         " volumes is " + formatNumber(cloud.volumes[i]) + ": every particle volume must be positive");
+    for (std::size_t i = 0; i < cloud.material.size(); ++i)
+        if (cloud.material[i] < 0 || (!cloud.materialNames.empty() && cloud.material[i] >= static_cast<label>(cloud.materialNames.size())))
+            throw IOError((dir / "material").string(), "entry " + std::to_string(i) + " (counting from 0) is material " +
+                                                           std::to_string(cloud.material[i]) + ", not one of the " +
+                                                           std::to_string(cloud.materialNames.size()) + " materials of cloudProperties");
 
     for (const auto& name : props.getOrDefault<std::vector<std::string>>("sets", {})) {
         auto members = readField<label>(dir / "sets" / name);

@@ -5,6 +5,7 @@
 #include "postProcessing/DisplacementField.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 
 namespace periSlide {
@@ -40,6 +41,12 @@ void writeRunoutHistory(const Case& c, const RunoutDefinition& definition, const
     const auto dat = dir / "runout.dat";
     // The ground motion's record time 0, when the case shook: record time = time - shakingStartTime.
     const auto shakingStart = caseShakingStartTime(c.root());
+    // The fields are finite where they are read (core/Field); a non-finite run-out would still be
+    // a wrong number in a table that studies collect, so it stops here, before anything is written.
+    for (const auto& s : history.samples)
+        if (!std::isfinite(s.runout) || !std::isfinite(s.maxHorizontalDisplacement))
+            throw Error("computeRunout: the run-out at t = " + formatNumber(s.time) + " s is " + formatNumber(s.runout) +
+                        " m (max horizontal displacement " + formatNumber(s.maxHorizontalDisplacement) + " m): not a number to tabulate");
     writeFileAtomically(dat, [&](std::ostream& os) {
         os << "# Run-out distance against time, written by computeRunout\n"
            << "# definition: " << definition.describe() << "\n";
