@@ -1,5 +1,7 @@
 #include "particles/ParticleGenerator.hpp"
 
+#include "core/MemoryEstimate.hpp"
+
 #include "particles/ParticleOrdering.hpp"
 #include "particles/ParticleSelector.hpp"
 #include "particles/Region.hpp"
@@ -8,6 +10,7 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <sstream>
 
 namespace periSlide {
 
@@ -73,8 +76,7 @@ ParticleCloud generateParticles(const Dictionary& dict, GenerationSummary* summa
             throw InputError(dict.valueLocation("dimension"), "dimension " + std::to_string(d) + " but the regions are " +
                                                                  std::to_string(lattice.nDim) + "D");
     }
-    lattice.dx = dict.get<double>("dx");
-    if (!(lattice.dx > 0)) throw InputError(dict.valueLocation("dx"), "dx must be positive");
+    lattice.dx = dict.get<double>("dx", Range::positive().meaning("(the lattice spacing, m)"));
     lattice.type = dict.getWordOrDefault("lattice", "square", {"square", "hexagonal", "cubic"});
     if (lattice.nDim == 3 && lattice.type == "hexagonal")
         throw InputError(dict.valueLocation("lattice"), "a hexagonal lattice is 2D only; 3D uses the simple cubic lattice");
@@ -88,6 +90,22 @@ ParticleCloud generateParticles(const Dictionary& dict, GenerationSummary* summa
     }
     lattice.origin = lo;
     if (dict.found("origin")) lattice.origin = readPoint(dict, "origin", lattice.nDim);
+
+    // The particle count from the regions' measures before a point is made: a dx far too small
+    // is refused with the numbers instead of filling the memory (overlapping regions counted
+    // twice: an over-estimate). PeriSlide indexes neighbours in 32 bits.
+    {
+        double estimate = 0;
+        for (const auto& r : regions) estimate += r->measure() / lattice.cellVolume();
+        constexpr double bytesPerParticle = 128; // positions, volume, material, id, owner and the reordering's copies
+        std::ostringstream count;
+        count << std::setprecision(3) << estimate << " particles (the regions' " << (lattice.nDim == 2 ? "area" : "volume") << " / dx^"
+              << lattice.nDim << " at dx = " << formatNumber(lattice.dx) << ")";
+        requireMemory(estimate * bytesPerParticle, count.str() + " x " + formatNumber(bytesPerParticle) + " B", dict.valueLocation("dx"),
+                      "a larger dx");
+        if (!(estimate < 0x1p31))
+            throw InputError(dict.valueLocation("dx"), "about " + count.str() + ": more than the 2^31 particles PeriSlide indexes (a larger dx)");
+    }
 
     ParticleCloud cloud;
     cloud.nDim = lattice.nDim;

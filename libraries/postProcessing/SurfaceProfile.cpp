@@ -1,6 +1,8 @@
 #include "postProcessing/SurfaceProfile.hpp"
 
+#include "core/Dictionary.hpp"
 #include "core/Error.hpp"
+#include "core/MemoryEstimate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,19 +10,38 @@
 
 namespace periSlide {
 
+namespace {
+std::pair<double, double> extent(const std::vector<Vector3>& x, const Vector3& direction)
+{
+    double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
+    for (const auto& p : x) {
+        lo = std::min(lo, p.dot(direction));
+        hi = std::max(hi, p.dot(direction));
+    }
+    return {lo, hi};
+}
+} // namespace
+
+double surfaceProfileBins(const std::vector<Vector3>& x, const SurfaceProfileSettings& s)
+{
+    if (x.empty()) return 0;
+    const auto [lo, hi] = extent(x, s.direction);
+    // Bins aligned with multiples of the bin width (the same bins at every time).
+    const double origin = std::floor(lo / s.binWidth) * s.binWidth;
+    return std::floor((hi - origin) / s.binWidth) + 1;
+}
+
 SurfaceProfile surfaceProfile(const std::vector<Vector3>& x, const SurfaceProfileSettings& s)
 {
     if (!(s.binWidth > 0)) throw Error("surfaceProfile: the bin width must be positive");
     if (x.empty()) throw Error("surfaceProfile: no particles");
-    double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
-    for (const auto& p : x) {
-        lo = std::min(lo, p.dot(s.direction));
-        hi = std::max(hi, p.dot(s.direction));
-    }
+    const double bins = surfaceProfileBins(x, s);
+    requireMemory(bins * surfaceProfileBytesPerBin, "surfaceProfile: " + formatNumber(bins) + " bins of " + formatNumber(s.binWidth) + " m", {},
+                  "a larger binWidth");
+    const auto [lo, hi] = extent(x, s.direction);
     SurfaceProfile out;
-    // Bins aligned with multiples of the bin width (the same bins at every time).
     out.origin = std::floor(lo / s.binWidth) * s.binWidth;
-    const auto n = static_cast<std::size_t>(std::floor((hi - out.origin) / s.binWidth)) + 1;
+    const auto n = static_cast<std::size_t>(bins);
     out.height.assign(n, std::numeric_limits<double>::quiet_NaN());
     out.count.assign(n, 0);
     out.binCentre.resize(n);

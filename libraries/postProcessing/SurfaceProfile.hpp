@@ -31,7 +31,13 @@ struct SurfaceProfile {
     double largestHeight = 0;
 };
 
-/// The profile of the positions x (current configuration).
+/// The profile of the positions x (current configuration). Bins more than the machine's memory
+/// holds are an Error naming the numbers, before any is allocated.
 SurfaceProfile surfaceProfile(const std::vector<Vector3>& x, const SurfaceProfileSettings& settings);
+
+/// The number of bins the profile of x takes (a double: a bin width far too small gives more than
+/// an integer holds), and the bytes they take.
+double surfaceProfileBins(const std::vector<Vector3>& x, const SurfaceProfileSettings& settings);
+constexpr double surfaceProfileBytesPerBin = 2 * sizeof(double) + sizeof(int);
 
 } // namespace periSlide

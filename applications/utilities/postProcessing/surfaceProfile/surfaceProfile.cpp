@@ -7,6 +7,7 @@
 #include "core/AtomicFile.hpp"
 #include "core/FoamFile.hpp"
 #include "core/GnuplotFigure.hpp"
+#include "core/MemoryEstimate.hpp"
 #include "particles/ParticleCloud.hpp"
 #include "postProcessing/DisplacementField.hpp"
 #include "postProcessing/SurfaceProfile.hpp"
@@ -48,10 +49,14 @@ int main(int argc, char** argv)
         Dictionary dict;
         if (std::filesystem::exists(args.dictPath())) dict = readDictionaryFile(args.dictPath());
         SurfaceProfileSettings s;
-        s.binWidth = dict.getOrDefault<double>("binWidth", 2 * cloud.dx);
-        if (!(s.binWidth > 0)) throw InputError(dict.entry("binWidth").where, "binWidth must be positive (m)");
-        s.minimumCount = dict.getOrDefault<int>("minimumCount", 3);
+        s.binWidth = dict.getOrDefault<double>("binWidth", 2 * cloud.dx, Range::positive().meaning("(m)"));
+        s.minimumCount = dict.getOrDefault<int>("minimumCount", 3, Range::atLeast(1).meaning("(particles)"));
         s.groundLevel = dict.getOrDefault<double>("groundLevel", 0.0);
+        if (dict.found("binWidth")) {
+            const double bins = surfaceProfileBins(cloud.positions, s);
+            requireMemory(bins * surfaceProfileBytesPerBin, formatNumber(bins) + " bins of the initial profile", dict.valueLocation("binWidth"),
+                          "a larger binWidth");
+        }
         s.halfSpacing = 0.5 * cloud.dx;
         s.up = cloud.nDim == 3 ? Vector3::UnitZ() : Vector3::UnitY();
         dict.checkAllKeysUsed("surfaceProfile");
@@ -59,8 +64,18 @@ int main(int argc, char** argv)
                   << " m; the front is the far edge of the last bin with at least " << s.minimumCount << " particles\n\n";
 
         const auto times = selectCaseTimes(c.root(), args.timeOptions(), &std::cout); // (before anything is written)
-        const auto dir = c.postProcessing("surfaceProfile");
         const SurfaceProfile initial = surfaceProfile(cloud.positions, s);
+        // Every profile before the first is written: a field that cannot be read leaves the
+        // earlier outputs as they were.
+        std::vector<std::pair<TimeDirectory, SurfaceProfile>> profiles;
+        for (const auto& t : times) {
+            const auto D = readDisplacementField(c, t.name, cloud.size());
+            if (!D) continue;
+            std::vector<Vector3> x(cloud.size());
+            for (std::size_t i = 0; i < x.size(); ++i) x[i] = cloud.positions[i] + (*D)[i];
+            profiles.emplace_back(t, surfaceProfile(x, s));
+        }
+        const auto dir = c.postProcessing("surfaceProfile");
         writeProfile(dir / "initial.dat", "0 (reference)", initial);
         std::cout << "Initial: front " << initial.front << " m, height " << initial.largestHeight << " m\n";
         Dictionary summary("surfaceProfileSummary");
@@ -68,12 +83,7 @@ int main(int argc, char** argv)
         summary.setValue("initialHeight", initial.largestHeight);
         std::string plot = "plot " + gnuplotQuoted(dir / "initial.dat") + " using 1:2 with lines lw 2 dt 2 lc rgb 'black' title 'initial'";
         double finalFront = initial.front, finalHeight = initial.largestHeight, finalTime = 0;
-        for (const auto& t : times) {
-            const auto D = readDisplacementField(c, t.name, cloud.size());
-            if (!D) continue;
-            std::vector<Vector3> x(cloud.size());
-            for (std::size_t i = 0; i < x.size(); ++i) x[i] = cloud.positions[i] + (*D)[i];
-            const SurfaceProfile p = surfaceProfile(x, s);
+        for (const auto& [t, p] : profiles) {
             writeProfile(dir / (t.name + ".dat"), t.name, p);
             std::cout << "Time " << std::setw(10) << t.name << "  front " << p.front << " m (run-out " << p.front - initial.front
                       << " m)  height " << p.largestHeight << " m\n";
