@@ -6,6 +6,7 @@
 #include "core/DeferredPublication.hpp"
 #include "core/FoamFile.hpp"
 #include "peridynamics/OutputRetention.hpp"
+#include "peridynamics/WriteTimeNames.hpp"
 
 #include <omp.h>
 
@@ -297,7 +298,10 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
         restartTime_ = -1; // checked once: a later run() of this solver goes on from its own state
     }
     const std::int64_t writeEvery = settings.writeIntervalSteps(dt);
-    const int timePrecision = c ? c->outputSettings().timePrecision : 6;
+    // (Without a case nothing is written.)
+    const auto names = c ? distinctTimeNamePrecision(settings, dt, c->outputSettings().timePrecision) : TimeNamePrecision{};
+    if (!names.note.empty()) log << "    note: " << names.note << "\n";
+    const int timePrecision = names.precision;
     auto dampingOf = [&](const StageSettings& st) {
         return st.geostatic && st.dampingCoefficient < 0 ? defaultDamping() : std::max(0.0, st.dampingCoefficient);
     };
@@ -495,7 +499,7 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
     log << "\nEnd: " << steps << " steps in " << wall << " s wall time, "
         << (wall > 0 ? steps * static_cast<double>(model_.nBonds()) / wall : 0.0) << " bond updates per second ("
         << model_.nBonds() << " bonds, " << omp_get_max_threads() << " threads)\n"
-        << "    of which writing " << writingSeconds << " s (" << writeTimes << " write times)\n";
+        << "    of which writing " << writingSeconds << " s (" << writeTimes << " write times)" << std::endl;
 }
 
 template <int Dim> std::vector<std::string> ExplicitSolver<Dim>::outputFieldNames() const
@@ -554,7 +558,7 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
     }
     writeTimeMarker(dir, time, name); // last: it marks the write time complete (core/CompleteTimes)
     log << "    wrote " << written << " to " << dir.string()
-        << (DeferredPublication::current() ? " (synced to disk in the background)" : "") << "\n";
+        << (DeferredPublication::current() ? " (synced to disk in the background)" : "") << std::endl; // flushed: a killed run's log ends at its last write time
 }
 
 template <int Dim>
