@@ -1,6 +1,7 @@
 #include "core/ArgumentParser.hpp"
 
 #include "core/Dictionary.hpp"
+#include "core/StaleTemporaryFiles.hpp"
 #include "core/Version.hpp"
 
 #include <chrono>
@@ -177,6 +178,8 @@ void ArgumentParser::printBanner(std::ostream& os) const
        << "Date        : " << std::put_time(&tm, "%Y-%m-%d %H:%M:%S") << "\n"
        << "Host        : " << host << "\n"
        << "PID         : " << ::getpid() << "\n\n";
+    // Every application starts here, after its case is known: what a killed writer left goes.
+    if (removeStaleTemporaryFiles(case_, os) > 0) os << "\n";
 }
 
 } // namespace periSlide
