@@ -5,11 +5,40 @@
 #include "postProcessing/DisplacementField.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
 namespace periSlide {
+
+std::size_t checkOverlayFile(const std::filesystem::path& file)
+{
+    if (!std::filesystem::is_regular_file(file)) throw IOError(file.string(), "-overlay: no such file");
+    std::istringstream in(readFileToString(file));
+    std::string line;
+    std::size_t points = 0;
+    for (int number = 1; std::getline(in, line); ++number) {
+        const auto first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#') continue;
+        std::istringstream words(line);
+        std::string x, y;
+        words >> x >> y;
+        auto finite = [](const std::string& w) {
+            if (w.empty()) return false;
+            double v = 0;
+            const char* begin = w.data() + (w[0] == '+' ? 1 : 0);
+            const auto [ptr, ec] = std::from_chars(begin, w.data() + w.size(), v);
+            return ec == std::errc() && ptr == w.data() + w.size() && std::isfinite(v);
+        };
+        if (!finite(x) || !finite(y))
+            throw InputError({file.string(), number, static_cast<int>(first) + 1},
+                             "-overlay: expected a point 'x y' (two finite numbers), found '" + line.substr(first, 60) + "'");
+        ++points;
+    }
+    if (points == 0) throw InputError({file.string(), 1, 1}, "-overlay: the file holds no point 'x y'");
+    return points;
+}
 
 std::pair<double, double> parseColourRange(const std::string& spec)
 {

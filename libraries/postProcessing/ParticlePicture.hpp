@@ -25,6 +25,11 @@ struct PictureOptions {
 PictureOptions commonPictureFrame(const Case& c, const ParticleCloud& cloud, const std::vector<TimeDirectory>& times,
                                   PictureOptions options);
 
+/// The number of points of an overlay file: lines of x y (more columns, blank lines and # comments
+/// allowed, as gnuplot reads them). A missing file, a line that is not two finite numbers and a
+/// file without a point are an error naming the file and the line, before anything is drawn.
+std::size_t checkOverlayFile(const std::filesystem::path& file);
+
 /// "MIN:MAX" -> (MIN, MAX); an Error says what is wrong.
 std::pair<double, double> parseColourRange(const std::string& spec);
 

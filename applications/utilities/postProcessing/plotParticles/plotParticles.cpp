@@ -32,7 +32,10 @@ int main(int argc, char** argv)
         options.field = args.optionOrDefault("field", "D");
         options.component = args.optionOrDefault("component", "x");
         options.referencePositions = args.found("reference");
-        if (args.found("overlay")) options.overlay = args.option("overlay");
+        if (args.found("overlay")) {
+            options.overlay = args.option("overlay");
+            std::cout << "Overlay " << options.overlay.string() << ": " << checkOverlayFile(options.overlay) << " points\n";
+        }
         if (args.found("range")) options.range = parseColourRange(args.option("range"));
 
         auto times = selectCaseTimes(c.root(), args.timeOptions(), &std::cout);
