@@ -8,12 +8,7 @@ namespace {
 const ConstitutiveModelRegistration registration("linearElastic",
                                                  [](const Dictionary& d) { return std::make_unique<LinearElastic>(d); });
 
-double positive(const Dictionary& d, const std::string& key)
-{
-    const double x = d.get<double>(key);
-    if (!(x > 0)) throw InputError(d.entry(key).where, "'" + key + "' must be positive, got " + formatNumber(x));
-    return x;
-}
+double positive(const Dictionary& d, const std::string& key) { return d.get<double>(key, Range::positive()); }
 } // namespace
 
 LinearElastic::LinearElastic(double rho, double E, double nu)
@@ -23,9 +18,9 @@ LinearElastic::LinearElastic(double rho, double E, double nu)
         throw Error("linearElastic: need rho > 0, E > 0 and -1 < nu < 0.5");
 }
 
-LinearElastic::LinearElastic(const Dictionary& d) : LinearElastic(positive(d, "rho"), positive(d, "E"), d.get<double>("nu"))
+LinearElastic::LinearElastic(const Dictionary& d)
+    : LinearElastic(positive(d, "rho"), positive(d, "E"), d.get<double>("nu", Range::inRange(-1, 0.5).openBelow().openAbove()))
 {
-    if (!(nu_ > -1 && nu_ < 0.5)) throw InputError(d.entry("nu").where, "'nu' must lie in (-1, 0.5)");
 }
 
 void LinearElastic::integrate(const Eigen::Matrix3d& gamma, Eigen::Matrix3d& stress, InternalVariables /*q*/) const

@@ -20,12 +20,8 @@ OutputSettings Case::outputSettings() const
     if (!hasControlDict()) return s;
     const Dictionary& d = controlDict();
     s.format = parseWriteFormat(d.getWordOrDefault("writeFormat", "ascii", {"ascii", "binary"}), d.where());
-    s.writePrecision = d.getOrDefault<int>("writePrecision", 6);
-    s.timePrecision = d.getOrDefault<int>("timePrecision", 6);
-    if (s.writePrecision < 1 || s.writePrecision > 17)
-        throw InputError(d.entry("writePrecision").where, "writePrecision must be between 1 and 17");
-    if (s.timePrecision < 1 || s.timePrecision > 17)
-        throw InputError(d.entry("timePrecision").where, "timePrecision must be between 1 and 17");
+    s.writePrecision = d.getOrDefault<int>("writePrecision", 6, Range::inRange(1, 17).meaning("(significant digits)"));
+    s.timePrecision = d.getOrDefault<int>("timePrecision", 6, Range::inRange(1, 17).meaning("(significant digits)"));
     return s;
 }
 

@@ -11,7 +11,7 @@ namespace periSlide {
 
 ProcessingSettings ProcessingSettings::read(const Dictionary& d, const std::function<double(const std::string&)>& fromControlDict)
 {
-    auto numberOrControlDict = [&](const std::string& key) {
+    auto numberOrControlDict = [&](const std::string& key, const Range& range) {
         const Entry* e = d.findEntry(key);
         d.markUsed(key);
         if (!e) return 0.0;
@@ -19,30 +19,23 @@ ProcessingSettings ProcessingSettings::read(const Dictionary& d, const std::func
             if (!fromControlDict) throw InputError(e->where, key + " controlDict: no case controlDict to take it from");
             return fromControlDict(key);
         }
-        return d.get<double>(key);
+        return d.get<double>(key, range);
     };
     ProcessingSettings s;
     s.trim = d.getWordOrDefault("trim", "none", {"none", "D5-95", "D5-75"});
-    s.trimMargin = d.getOrDefault<double>("trimMargin", 1.0);
-    if (s.trimMargin < 0) throw InputError(d.entry("trimMargin").where, "trimMargin (s) must be >= 0");
-    s.taper = d.getOrDefault<double>("taper", 0.0);
-    if (s.taper < 0 || s.taper > 0.5)
-        throw InputError(d.entry("taper").where, "taper must be a fraction in [0, 0.5] of the record at each end");
+    s.trimMargin = d.getOrDefault<double>("trimMargin", 1.0, Range::nonNegative().meaning("(s)"));
+    s.taper = d.getOrDefault<double>("taper", 0.0, Range::inRange(0, 0.5).meaning("(a fraction of the record at each end)"));
     s.baseline = parseBaselineMethod(d.getWordOrDefault("baseline", "none", {"none", "mean", "linear", "polynomial"}));
-    s.baselineOrder = d.getOrDefault<int>("baselineOrder", 4);
-    if (s.baselineOrder < 3 || s.baselineOrder > 10)
-        throw InputError(d.entry("baselineOrder").where, "baselineOrder must be 3..10");
+    s.baselineOrder = d.getOrDefault<int>("baselineOrder", 4, Range::inRange(3, 10));
     if (d.found("filter")) {
         const Dictionary& f = d.subDict("filter");
         FilterSettings fs;
         fs.type = f.getWord("type", {"bandPass", "highPass", "lowPass", "none"});
         if (fs.type != "none") {
-            fs.order = f.getOrDefault<int>("order", 4);
-            if (fs.order < 1 || fs.order > 12) throw InputError(f.entry("order").where, "filter order must be 1..12");
+            fs.order = f.getOrDefault<int>("order", 4, Range::inRange(1, 12));
             auto corner = [&](const std::string& key, double& value, SourceLocation& where) {
-                value = f.get<double>(key);
+                value = f.get<double>(key, Range::positive().meaning("(Hz)"));
                 where = f.entry(key).where;
-                if (!(value > 0)) throw InputError(where, "filter " + key + " (Hz) must be positive");
             };
             if (fs.type == "lowPass") {
                 corner("highCorner", fs.lowCorner, fs.lowCornerWhere);
@@ -57,17 +50,15 @@ ProcessingSettings ProcessingSettings::read(const Dictionary& d, const std::func
             s.filter = fs;
         }
     }
-    s.deltaT = numberOrControlDict("deltaT");
+    s.deltaT = numberOrControlDict("deltaT", Range::nonNegative().meaning("(s; 0 keeps the record's step)"));
     if (s.deltaT < 0) throw InputError(d.entry("deltaT").where, "deltaT must be positive (or 0: keep the record's step)");
     s.scaleTo = d.getWordOrDefault("scaleTo", "none", {"none", "PGA", "PGV"});
     if (s.scaleTo == "PGA") {
-        s.targetPGA = d.get<double>("targetPGA");
-        if (!(s.targetPGA > 0)) throw InputError(d.entry("targetPGA").where, "targetPGA (in g) must be positive");
+        s.targetPGA = d.get<double>("targetPGA", Range::positive().meaning("(g)"));
     } else if (s.scaleTo == "PGV") {
-        s.targetPGV = d.get<double>("targetPGV");
-        if (!(s.targetPGV > 0)) throw InputError(d.entry("targetPGV").where, "targetPGV (in m/s) must be positive");
+        s.targetPGV = d.get<double>("targetPGV", Range::positive().meaning("(m/s)"));
     }
-    s.endTime = numberOrControlDict("endTime");
+    s.endTime = numberOrControlDict("endTime", Range::nonNegative().meaning("(s; 0: no padding)"));
     if (s.endTime < 0) throw InputError(d.entry("endTime").where, "endTime (s) must be >= 0 (0: no padding)");
     return s;
 }

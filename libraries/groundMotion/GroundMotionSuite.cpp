@@ -58,8 +58,7 @@ std::vector<SuiteMember> loadGroundMotionSuite(const Dictionary& s, const std::f
     }
     for (const std::string& group : s.subDictKeys()) {
         const Dictionary& syn = s.subDict(group);
-        const auto count = syn.get<int>("count");
-        if (count <= 0) throw InputError(syn.entry("count").where, "count must be a positive number of motions");
+        const auto count = syn.get<int>("count", Range::inRange(1, 1000000).meaning("(motions)"));
         const auto first = syn.getOrDefault<std::uint64_t>("firstSeed", 1);
         syn.markUsed("seed");
         const Entry* modelEntry = syn.findEntry("model");

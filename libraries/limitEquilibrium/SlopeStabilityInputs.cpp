@@ -133,13 +133,13 @@ struct Sourced {
 };
 
 Sourced soilValue(const Dictionary* soil, const std::string& key, const Dictionary* materials, const std::string& materialKey,
-                  const std::string& materialsName, const std::string& units, std::ostream& log, const Dictionary& dict)
+                  const std::string& materialsName, const std::string& units, const Range& range, std::ostream& log, const Dictionary& dict)
 {
     const bool inCase = materials && materials->found(materialKey);
     if (soil && soil->found(key)) {
-        const double v = soil->get<double>(key);
+        const double v = soil->get<double>(key, range);
         if (inCase) {
-            const double m = materials->get<double>(materialKey);
+            const double m = materials->get<double>(materialKey, range);
             if (!same(v, m))
                 log << "--> WARNING: " << soil->valueLocation(key).str() << ": soil/" << key << " " << v << " " << units << " differs from "
                     << materials->valueLocation(materialKey).str() << ": " << materialKey << " " << m << " " << units
@@ -151,7 +151,7 @@ Sourced soilValue(const Dictionary* soil, const std::string& key, const Dictiona
         throw InputError(soil ? soil->where() : dict.where(),
                          "no " + key + ": " + materialsName + (materials ? " has no '" + materialKey + "'" : " does not exist") +
                              "; give it in slopeStabilityDict as soil { " + key + " ...; }");
-    return {materials->get<double>(materialKey), materials->valueLocation(materialKey).str()};
+    return {materials->get<double>(materialKey, range), materials->valueLocation(materialKey).str()};
 }
 
 Sourced gravity(const Dictionary* soil, const fs::path& caseRoot)
@@ -168,8 +168,7 @@ Sourced gravity(const Dictionary* soil, const fs::path& caseRoot)
         fromCase = Sourced{v.norm(), d.valueLocation("value").str()};
     }
     if (soil && soil->found("g")) {
-        const double g = soil->get<double>("g");
-        if (!(g > 0)) throw InputError(soil->valueLocation("g"), "g must be positive (m/s^2)");
+        const double g = soil->get<double>("g", Range::positive().meaning("(m/s^2)"));
         if (fromCase && !same(g, fromCase->value))
             throw InputError(soil->valueLocation("g"), "soil/g " + formatNumber(g) + " m/s^2 differs from |g| = " + formatNumber(fromCase->value) +
                                                            " m/s^2 of " + fromCase->source +
@@ -211,14 +210,12 @@ CircleSearch readSearch(const Dictionary* d, const GroundProfile& ground, std::o
             << s.centreMin.y() << ") to (" << s.centreMax.x() << ' ' << s.centreMax.y() << ")\n";
     }
     if (d) {
-        const auto n = d->getOrDefault<Eigen::Vector2i>("nCentres", Eigen::Vector2i(20, 20));
+        const auto n = d->getOrDefault<Eigen::Vector2i>("nCentres", Eigen::Vector2i(20, 20), Range::inRange(1, 10000));
         s.nx = n.x();
         s.ny = n.y();
-        s.nRadii = d->getOrDefault<int>("nRadii", 20);
-        s.nSlices = d->getOrDefault<int>("slices", 50);
-        s.minimumDepth = d->getOrDefault<double>("minimumDepth", 0.1);
-        if (s.nx < 1 || s.ny < 1 || s.nRadii < 1 || s.nSlices < 4)
-            throw InputError(d->where(), "search: nCentres and nRadii must be at least 1, slices at least 4");
+        s.nRadii = d->getOrDefault<int>("nRadii", 20, Range::inRange(1, 10000));
+        s.nSlices = d->getOrDefault<int>("slices", 50, Range::inRange(4, 100000));
+        s.minimumDepth = d->getOrDefault<double>("minimumDepth", 0.1, Range::nonNegative().meaning("(m)"));
     }
     return s;
 }
@@ -277,16 +274,12 @@ SlopeStabilityInputs readSlopeStabilityInputs(const Dictionary& dict, const fs::
     const Dictionary* soil = dict.found("soil") ? &dict.subDict("soil") : nullptr;
     const Dictionary* m = materials ? &*materials : nullptr;
     const std::string mName = "constant/materialProperties";
-    const Sourced c = soilValue(soil, "cohesion", m, "cohesion", mName, "Pa", log, dict);
-    const Sourced phi = soilValue(soil, "frictionAngle", m, "frictionAngle", mName, "deg", log, dict);
-    const Sourced rho = soilValue(soil, "density", m, "rho", mName, "kg/m^3", log, dict);
+    // Bishop's method needs tan(phi') finite and a slope that weighs something; phi' = 0 is a
+    // purely cohesive (undrained) soil.
+    const Sourced c = soilValue(soil, "cohesion", m, "cohesion", mName, "Pa", Range::nonNegative().meaning("(Pa)"), log, dict);
+    const Sourced phi = soilValue(soil, "frictionAngle", m, "frictionAngle", mName, "deg", Range::inRange(0, 90).openAbove().meaning("(degrees)"), log, dict);
+    const Sourced rho = soilValue(soil, "density", m, "rho", mName, "kg/m^3", Range::positive().meaning("(kg/m^3)"), log, dict);
     const Sourced g = gravity(soil, caseRoot);
-    if (soil) {
-        if (!(c.value >= 0)) throw InputError(soil->valueLocation("cohesion"), "cohesion must be >= 0 (Pa)");
-        if (soil->found("frictionAngle") && !(phi.value >= 0 && phi.value < 90))
-            throw InputError(soil->valueLocation("frictionAngle"), "frictionAngle must be in [0, 90) degrees");
-        if (soil->found("density") && !(rho.value > 0)) throw InputError(soil->valueLocation("density"), "density must be positive (kg/m^3)");
-    }
 
     SoilStrength strength;
     strength.cohesion = c.value;

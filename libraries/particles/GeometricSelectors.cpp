@@ -53,9 +53,8 @@ private:
 
 class NearEdgeSelector : public ParticleSelector {
 public:
-    NearEdgeSelector(const Dictionary& dict, const SelectorContext& c) : distance_(dict.get<double>("distance"))
+    NearEdgeSelector(const Dictionary& dict, const SelectorContext& c) : distance_(dict.get<double>("distance", Range::nonNegative().meaning("(m)")))
     {
-        if (distance_ < 0) throw InputError(dict.valueLocation("distance"), "nearEdge: distance must not be negative");
         if (dict.found("points")) {
             points_ = dict.get<std::vector<Eigen::Vector2d>>("points");
             if (points_.size() < 2) throw InputError(dict.valueLocation("points"), "nearEdge: a polyline needs 2 points or more");
@@ -86,14 +85,18 @@ private:
 class NearestToPointSelector : public ParticleSelector {
 public:
     NearestToPointSelector(const Dictionary& dict, const SelectorContext& c)
-        : point_(readPoint(dict, "point", c.nDim)), count_(dict.getOrDefault<std::size_t>("count", 1))
+        : point_(readPoint(dict, "point", c.nDim)), count_(dict.getOrDefault<std::size_t>("count", 1, Range::atLeast(1)))
     {
-        if (count_ == 0) throw InputError(dict.valueLocation("count"), "nearestToPoint: count must be at least 1");
+        // A count above the cloud's size is reported where the cloud is known (selectAmong).
+        if (dict.found("count")) countWhere_ = dict.valueLocation("count");
     }
     std::vector<label> selectAmong(const ParticleCloud& cloud, const std::vector<label>& candidates) const override
     {
         std::vector<label> order = candidates;
-        const std::size_t n = std::min(count_, order.size());
+        if (count_ > order.size())
+            throw InputError(countWhere_, "nearestToPoint: count must be in [1, " + std::to_string(order.size()) + "] (the particles it chooses among), not " +
+                                              std::to_string(count_));
+        const std::size_t n = count_;
         std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n), order.end(), [&](label a, label b) {
             double da = (cloud.positions[a] - point_).squaredNorm(), db = (cloud.positions[b] - point_).squaredNorm();
             return da < db || (da == db && a < b);
@@ -105,6 +108,7 @@ public:
 private:
     Vector3 point_;
     std::size_t count_;
+    SourceLocation countWhere_;
 };
 
 template <class S> auto factory()

@@ -47,7 +47,7 @@ public:
             z1_ = z[1];
         } else {
             z0_ = 0;
-            z1_ = dict.get<double>("thickness");
+            z1_ = dict.get<double>("thickness", Range::positive().meaning("(m)"));
         }
         if (!(z1_ > z0_)) throw InputError(dict.where(), "an extruded polygon needs a positive thickness (z1 > z0)");
     }

@@ -23,12 +23,10 @@ public:
             throw InputError(d.entry("planeStress").where,
                              "planeStress chooses kappa' of eq. 17 in 2D: it needs energyReleaseRate in a 2D case");
         if (given) {
-            s0_ = d.get<double>("criticalStretch");
-            if (!(s0_ > 0)) throw InputError(d.entry("criticalStretch").where, "criticalStretch must be positive");
+            s0_ = d.get<double>("criticalStretch", Range::positive());
             source_ = "given";
         } else {
-            const double Gc = d.get<double>("energyReleaseRate");
-            if (!(Gc > 0)) throw InputError(d.entry("energyReleaseRate").where, "energyReleaseRate must be positive (J/m^2)");
+            const double Gc = d.get<double>("energyReleaseRate", Range::positive().meaning("(J/m^2)"));
             s0_ = criticalStretchFromEnergyReleaseRate(Gc, context.youngsModulus, context.poissonsRatio, context.horizon,
                                                        context.dimension, planeStress);
             source_ = "eq. 17 from Gc = " + formatNumber(Gc) + " J/m^2" +

@@ -13,17 +13,19 @@ PeridynamicProperties PeridynamicProperties::read(const Dictionary& d, double dx
     if (d.found("horizon") && d.found("horizonFactor"))
         throw InputError(d.entry("horizon").where, "give either 'horizon' (metres) or 'horizonFactor' (times dx), not both");
     if (d.found("horizon")) {
-        p.horizon = d.get<double>("horizon");
+        p.horizon = d.get<double>("horizon", Range::positive().meaning("(m)"));
         p.horizonFactor = p.horizon / dx;
     } else {
-        p.horizonFactor = d.getOrDefault<double>("horizonFactor", 3.0);
+        p.horizonFactor = d.getOrDefault<double>("horizonFactor", 3.0, Range::atLeast(1).meaning("(lattice spacings)"));
         p.horizon = p.horizonFactor * dx;
     }
     if (!(p.horizon > 0) || p.horizonFactor < 1.0)
         throw InputError(d.found("horizon") ? d.entry("horizon").where : d.where(),
                          "the horizon must be at least one lattice spacing (horizonFactor >= 1)");
-    p.m1 = d.getOrDefault<double>("m1", 3.0);
-    p.m2 = d.getOrDefault<double>("m2", 3.0);
+    // Eq. 12's weight exp(-m1 ...) (...)^m2 decays with both: a negative one would favour the
+    // farthest, most oblique bonds.
+    p.m1 = d.getOrDefault<double>("m1", 3.0, Range::nonNegative());
+    p.m2 = d.getOrDefault<double>("m2", 3.0, Range::nonNegative());
     const auto f = d.getWordOrDefault("formulation", "bondAssociated", {"bondAssociated", "correspondence"});
     p.formulation = f == "correspondence" ? Formulation::correspondence : Formulation::bondAssociated;
     if (p.formulation == Formulation::correspondence) {
@@ -34,8 +36,7 @@ PeridynamicProperties PeridynamicProperties::read(const Dictionary& d, double dx
         const Dictionary& st = d.subDict("stabilisation");
         p.stabilisation = st.getWord("type", CorrespondenceStabilisationRegistry<2>::names());
         if (p.stabilisation == "none" && st.found("coefficient")) st.markUsed("coefficient");
-        p.stabilisationCoefficient = p.stabilisation == "none" ? 0.0 : st.get<double>("coefficient");
-        if (p.stabilisationCoefficient < 0) throw InputError(st.entry("coefficient").where, "the coefficient must be >= 0");
+        p.stabilisationCoefficient = p.stabilisation == "none" ? 0.0 : st.get<double>("coefficient", Range::nonNegative());
         st.checkAllKeysUsed("peridynamicProperties stabilisation");
     } else if (d.found("stabilisation")) {
         throw InputError(d.entry("stabilisation").where, "'stabilisation' applies to formulation correspondence only");
@@ -51,9 +52,7 @@ PeridynamicProperties PeridynamicProperties::read(const Dictionary& d, double dx
     const auto s = d.getWordOrDefault("pairStorage", "auto", {"auto", "precomputed", "onTheFly"});
     p.pairStorage = s == "precomputed" ? PairStorage::precomputed : s == "onTheFly" ? PairStorage::onTheFly
                                                                                      : PairStorage::automatic;
-    p.pairStorageLimit = d.getOrDefault<double>("pairStorageLimit", 2048.0);
-    if (!(p.pairStorageLimit > 0 && p.pairStorageLimit < 0x1p40))
-        throw InputError(d.entry("pairStorageLimit").where, "pairStorageLimit must be a positive number of MiB (below 2^40)");
+    p.pairStorageLimit = d.getOrDefault<double>("pairStorageLimit", 2048.0, Range::inRange(0, 0x1p40).openBelow().openAbove().meaning("(MiB)"));
     if (d.found("pairStorageLimit") && p.pairStorage != PairStorage::automatic)
         throw InputError(d.entry("pairStorageLimit").where, "pairStorageLimit applies to pairStorage auto only");
     return p;

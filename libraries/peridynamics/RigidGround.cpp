@@ -45,8 +45,7 @@ template <int Dim> void RigidGround<Dim>::setPolyline(const std::vector<Eigen::V
 template <int Dim> RigidGround<Dim>::RigidGround(const Dictionary& d)
 {
     const std::string type = d.getWordOrDefault("type", "plane", {"plane", "polyline"});
-    friction_ = d.getOrDefault<double>("friction", 0.0);
-    if (friction_ < 0) throw InputError(d.entry("friction").where, "the friction coefficient must be >= 0");
+    friction_ = d.getOrDefault<double>("friction", 0.0, Range::nonNegative().meaning("(the Coulomb friction coefficient)"));
     if (type == "polyline") {
         if (Dim != 2)
             throw InputError(d.entry("type").where, "rigidGround: a polyline ground is for 2D cases only (use type plane)");

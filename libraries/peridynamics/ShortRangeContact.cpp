@@ -23,15 +23,10 @@ std::optional<ContactSettings> ContactSettings::read(const Dictionary& controlDi
     // A value and its range: [lo, hi] (hi infinite for none), lo open when `openLow`.
     auto value = [&](const std::string& key, double fallback, double lo, bool openLow, double hi, bool openHigh,
                      const std::string& meaning) {
-        const double x = d.getOrDefault<double>(key, fallback);
-        const bool ok = std::isfinite(x) && (openLow ? x > lo : x >= lo) && (openHigh ? x < hi : x <= hi);
-        if (!ok) {
-            const std::string range = std::string(openLow ? "(" : "[") + formatNumber(lo) + ", " +
-                                      (std::isinf(hi) ? std::string("infinity)") : formatNumber(hi) + (openHigh ? ")" : "]"));
-            throw InputError(d.valueLocation(key), "contact: " + key + " " + formatNumber(x) + " is out of its range " + range +
-                                                       " (" + meaning + ")");
-        }
-        return x;
+        Range range = std::isinf(hi) ? Range::atLeast(lo) : Range::inRange(lo, hi);
+        if (openLow) range = range.openBelow();
+        if (openHigh && !std::isinf(hi)) range = range.openAbove();
+        return d.getOrDefault<double>(key, fallback, range.meaning("(contact: " + meaning + ")"));
     };
     const double inf = std::numeric_limits<double>::infinity();
     s.friction = value("friction", s.friction, 0, false, inf, true, "the Coulomb friction coefficient; 0: frictionless");

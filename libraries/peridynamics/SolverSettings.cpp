@@ -10,10 +10,7 @@ namespace periSlide {
 namespace {
 std::int64_t readCount(const Dictionary& d, const std::string& key, std::int64_t fallback, const std::string& meaning)
 {
-    const auto n = d.getOrDefault<std::int64_t>(key, fallback);
-    if (n < 0)
-        throw InputError(d.entry(key).where, key + " must be >= 0 (" + meaning + "; 0 keeps all), not " + std::to_string(n));
-    return n;
+    return d.getOrDefault<std::int64_t>(key, fallback, Range::nonNegative().meaning("(" + meaning + "; 0 keeps all)"));
 }
 
 void readDiskControl(const Dictionary& d, SolverSettings& s)
@@ -58,15 +55,14 @@ void readDiskControl(const Dictionary& d, SolverSettings& s)
 SolverSettings SolverSettings::read(const Dictionary& d)
 {
     SolverSettings s;
-    s.deltaT = d.getOrDefault<double>("deltaT", -1.0);
+    // Without deltaT the solver takes a fraction of the stable step (-1: not given).
+    s.deltaT = d.getOrDefault<double>("deltaT", -1.0, Range::positive().meaning("(s; leave deltaT out for the stable step)"));
     s.allowUnstableDeltaT = d.getOrDefault<bool>("allowUnstableDeltaT", false);
-    s.endTime = d.get<double>("endTime");
-    if (!(s.endTime > 0)) throw InputError(d.entry("endTime").where, "endTime must be positive");
+    s.endTime = d.get<double>("endTime", Range::positive().meaning("(s)"));
     s.writeByTime = d.getWordOrDefault("writeControl", "timeStep", {"timeStep", "runTime"}) == "runTime";
-    s.writeInterval = d.getOrDefault<double>("writeInterval", s.writeByTime ? s.endTime / 10 : 500.0);
-    if (!(s.writeInterval > 0)) throw InputError(d.entry("writeInterval").where, "writeInterval must be positive");
-    s.logInterval = d.getOrDefault<std::int64_t>("logInterval", 1000);
-    if (s.logInterval < 1) throw InputError(d.entry("logInterval").where, "logInterval must be >= 1");
+    s.writeInterval = d.getOrDefault<double>("writeInterval", s.writeByTime ? s.endTime / 10 : 500.0,
+                                             s.writeByTime ? Range::positive().meaning("(s)") : Range::atLeast(1).meaning("(steps)"));
+    s.logInterval = d.getOrDefault<std::int64_t>("logInterval", 1000, Range::atLeast(1).meaning("(steps)"));
     s.startFromLatestTime = d.getWordOrDefault("startFrom", "startTime", {"startTime", "latestTime"}) == "latestTime";
     readDiskControl(d, s);
     if (!d.found("stages")) {
@@ -81,13 +77,13 @@ SolverSettings SolverSettings::read(const Dictionary& d)
         StageSettings st;
         st.name = name;
         st.geostatic = sd.getWord("type", {"geostatic", "dynamic"}) == "geostatic";
-        st.duration = sd.getOrDefault<double>("duration", -1.0);
+        st.duration = sd.getOrDefault<double>("duration", -1.0, Range::positive().meaning("(s; leave it out to run to endTime)"));
         if (st.geostatic) {
-            st.dampingCoefficient = sd.getOrDefault<double>("dampingCoefficient", -1.0);
-            st.kineticEnergyTolerance = sd.getOrDefault<double>("kineticEnergyTolerance", 1e-5);
+            st.dampingCoefficient = sd.getOrDefault<double>("dampingCoefficient", -1.0, Range::nonNegative().meaning("(1/s)"));
+            st.kineticEnergyTolerance = sd.getOrDefault<double>("kineticEnergyTolerance", 1e-5, Range::nonNegative().meaning("(0 runs the whole duration)"));
             st.elasticOnly = sd.getOrDefault<bool>("elasticOnly", false);
         } else {
-            st.dampingCoefficient = sd.getOrDefault<double>("dampingCoefficient", 0.0);
+            st.dampingCoefficient = sd.getOrDefault<double>("dampingCoefficient", 0.0, Range::nonNegative().meaning("(1/s)"));
             st.groundMotion = sd.getOrDefault<bool>("groundMotion", false);
         }
         st.resetDisplacement = sd.getOrDefault<bool>("resetDisplacement", false);

@@ -21,13 +21,10 @@ RunoutDefinition RunoutDefinition::read(const Dictionary& dict, int nDim, double
     if (std::abs(def.direction.dot(def.up)) > 1e-9)
         throw InputError(dict.found("direction") ? dict.valueLocation("direction") : dict.where(),
                          "the run-out direction must be horizontal (perpendicular to up)");
-    def.percentile = dict.getOrDefault<double>("percentile", def.method == Method::toeAdvance ? 99.0 : 100.0);
-    if (def.percentile < 0 || def.percentile > 100)
-        throw InputError(dict.valueLocation("percentile"), "percentile must lie between 0 and 100");
+    def.percentile = dict.getOrDefault<double>("percentile", def.method == Method::toeAdvance ? 99.0 : 100.0, Range::inRange(0, 100));
     def.groundLevel = dict.getOrDefault<double>("groundLevel", 0.0);
     // Default band: two lattice rows, enough to hold the particles that touch the ground.
-    def.frontBand = dict.getOrDefault<double>("frontBand", 2.0 * dx);
-    if (def.frontBand <= 0) throw InputError(dict.valueLocation("frontBand"), "frontBand must be positive");
+    def.frontBand = dict.getOrDefault<double>("frontBand", 2.0 * dx, Range::positive().meaning("(m)"));
     return def;
 }
 

@@ -24,8 +24,8 @@ public:
                       std::ostream& log)
         : GaussianFieldGenerator(std::move(model), points)
     {
-        const auto maxPoints = coeffs.getOrDefault<std::int64_t>("maxPoints", 20000);
-        double nugget = coeffs.getOrDefault<double>("nugget", 0.0);
+        const auto maxPoints = coeffs.getOrDefault<std::int64_t>("maxPoints", 20000, Range::atLeast(1));
+        double nugget = coeffs.getOrDefault<double>("nugget", 0.0, Range::nonNegative());
         if (static_cast<std::int64_t>(points.size()) > maxPoints)
             throw Error("cholesky: " + std::to_string(points.size()) + " points is more than maxPoints " +
                         std::to_string(maxPoints) +

@@ -69,7 +69,7 @@ std::unique_ptr<CorrelationModel> CorrelationModel::New(const Dictionary& dict, 
         if (!(scales[i] > 0)) throw InputError(where, "scales: every scale of fluctuation must be > 0");
         a.scales[i] = scales[i];
     }
-    a.rotationDegrees = dict.getOrDefault<double>("rotation", 0.0);
+    a.rotationDegrees = dict.getOrDefault<double>("rotation", 0.0, Range::inRange(-360, 360).meaning("(degrees)"));
     return CorrelationModels::create(model, dict.valueLocation("model"), "correlation model", dict, a);
 }
 

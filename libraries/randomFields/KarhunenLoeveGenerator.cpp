@@ -25,11 +25,9 @@ public:
                            const PointSet& points, std::ostream& log)
         : GaussianFieldGenerator(std::move(model), points)
     {
-        const double fraction = coeffs.getOrDefault<double>("varianceFraction", 0.99);
-        const auto maxModes = coeffs.getOrDefault<std::int64_t>("maxModes", 1000);
-        const auto maxPoints = coeffs.getOrDefault<std::int64_t>("maxPoints", 6000);
-        if (!(fraction > 0 && fraction <= 1))
-            throw InputError(coeffs.where(), "KarhunenLoeveCoeffs: varianceFraction must be in (0, 1]");
+        const double fraction = coeffs.getOrDefault<double>("varianceFraction", 0.99, Range::inRange(0, 1).openBelow());
+        const auto maxModes = coeffs.getOrDefault<std::int64_t>("maxModes", 1000, Range::atLeast(1));
+        const auto maxPoints = coeffs.getOrDefault<std::int64_t>("maxPoints", 6000, Range::atLeast(1));
         if (static_cast<std::int64_t>(points.size()) > maxPoints)
             throw Error("KarhunenLoeve: " + std::to_string(points.size()) + " points is more than maxPoints " +
                         std::to_string(maxPoints) + " (dense eigen-decomposition, O(n^3)); use MLE or spectral");

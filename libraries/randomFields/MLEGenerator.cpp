@@ -12,11 +12,10 @@ MLEGenerator::MLEGenerator(const Dictionary& coeffs, std::shared_ptr<const Corre
                            const PointSet& points, std::ostream& log)
     : GaussianFieldGenerator(std::move(model), points), dim_(points.nDim), nCorners_(1 << points.nDim)
 {
-    const double nodesPerScale = coeffs.getOrDefault<double>("nodesPerScale", 8.0);
-    const auto maxDenseNodes = coeffs.getOrDefault<std::int64_t>("maxDenseNodes", 8000);
+    const double nodesPerScale = coeffs.getOrDefault<double>("nodesPerScale", 8.0, Range::positive());
+    const auto maxDenseNodes = coeffs.getOrDefault<std::int64_t>("maxDenseNodes", 8000, Range::atLeast(1));
     const std::string method =
         coeffs.getWordOrDefault("nodalMethod", "auto", {"auto", "kronecker", "dense", "circulant"});
-    if (!(nodesPerScale > 0)) throw InputError(coeffs.where(), "MLECoeffs: nodesPerScale must be > 0");
     if (points.size() == 0 && !points.domain) throw Error("MLE: no points");
 
     // The grid: bounding box (of the whole model where given), spacing from the scales of

@@ -39,8 +39,7 @@ Marginal Marginal::fromDictionary(const Dictionary& dict)
 {
     const std::string d = dict.getWord("distribution", {"normal", "logNormal"});
     const double mean = dict.get<double>("mean");
-    const double cov = dict.get<double>("CoV");
-    if (cov < 0) throw InputError(dict.entry("CoV").where, "CoV must be >= 0");
+    const double cov = dict.get<double>("CoV", Range::nonNegative());
     if (d == "logNormal" && !(mean > 0)) throw InputError(dict.entry("mean").where, "a log-normal field needs mean > 0");
     double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
     if (dict.found("truncation")) {

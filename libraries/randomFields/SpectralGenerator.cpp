@@ -25,8 +25,7 @@ public:
                       std::ostream& log)
         : GaussianFieldGenerator(std::move(model), points), positions_(points.positions)
     {
-        modes_ = coeffs.getOrDefault<std::int64_t>("modes", 500);
-        if (modes_ < 1 || modes_ > 1000000) throw InputError(coeffs.where(), "spectralCoeffs: modes must be in [1, 1e6]");
+        modes_ = coeffs.getOrDefault<std::int64_t>("modes", 500, Range::inRange(1, 1000000));
         log << "spectral: randomisation method with " << modes_ << " random wave vectors per realisation" << std::endl;
     }
 

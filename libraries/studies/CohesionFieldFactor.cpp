@@ -102,16 +102,12 @@ public:
             const Dictionary& c = d.subDict("choose");
             std::filesystem::path study = c.get<std::string>("study");
             if (study.is_relative()) study = context.studyRoot / study;
-            const int count = c.get<int>("count");
-            if (count < 1) throw InputError(c.valueLocation("count"), "choose: count must be at least 1");
+            const int count = c.get<int>("count", Range::atLeast(1));
             const std::string from = c.getOrDefault<std::string>("factor", name);
             realisations = realisationsNearestTheMean(study, from, count, c.where());
         } else {
-            const long first = d.getOrDefault<long>("first", 0);
-            const long count = d.get<long>("count");
-            if (first < 0) throw InputError(d.valueLocation("first"), "factor " + name + ": first must be >= 0");
-            if (count < 1 || count > 1000000)
-                throw InputError(d.valueLocation("count"), "factor " + name + ": count must be in [1, 1000000]");
+            const long first = d.getOrDefault<long>("first", 0, Range::nonNegative());
+            const long count = d.get<long>("count", Range::inRange(1, 1000000));
             realisations.resize(count);
             std::iota(realisations.begin(), realisations.end(), first);
         }

@@ -14,14 +14,6 @@ namespace {
 
 constexpr double degree = 3.14159265358979323846 / 180.0;
 
-double checked(const Dictionary& d, const std::string& key, double lo, double hi, bool hiOpen, const std::string& expected)
-{
-    const double x = d.get<double>(key);
-    if (!(x >= lo && (hiOpen ? x < hi : x <= hi)))
-        throw InputError(d.valueLocation(key), "'" + key + "' must be " + expected + ", got " + formatNumber(x));
-    return x;
-}
-
 } // namespace
 
 Dictionary SoilStrength::toDictionary() const
@@ -53,13 +45,12 @@ SoilStrength readSoilStrength(const fs::path& file)
     if (model != "DruckerPrager")
         throw InputError(d.valueLocation("model"), "the strength-reduction method needs a Drucker-Prager soil ('model "
                                                    "DruckerPrager;'), got '" + model + "'");
-    const double inf = std::numeric_limits<double>::infinity();
     SoilStrength s;
-    s.cohesion = checked(d, "cohesion", 0, inf, true, ">= 0 (Pa)");
-    s.frictionAngle = checked(d, "frictionAngle", 0, 90, true, "in [0, 90) degrees");
+    s.cohesion = d.get<double>("cohesion", Range::nonNegative().meaning("(Pa)"));
+    s.frictionAngle = d.get<double>("frictionAngle", Range::inRange(0, 90).openAbove().meaning("(degrees)"));
     if (d.found("dilationAngle"))
-        s.dilationAngle = checked(d, "dilationAngle", 0, s.frictionAngle, false, "in [0, frictionAngle] degrees");
-    if (d.found("tensionCutoff")) s.tensionCutoff = checked(d, "tensionCutoff", 0, inf, true, ">= 0 (Pa)");
+        s.dilationAngle = d.get<double>("dilationAngle", Range::inRange(0, s.frictionAngle).meaning("(degrees: at most frictionAngle)"));
+    if (d.found("tensionCutoff")) s.tensionCutoff = d.get<double>("tensionCutoff", Range::nonNegative().meaning("(Pa)"));
     for (const char* modulus : {"Hc", "Hphi", "Hpsi"})
         if (d.found(modulus) && d.get<double>(modulus) != 0)
             throw InputError(d.valueLocation(modulus), std::string("'") + modulus +

@@ -12,10 +12,7 @@ namespace {
 
 double positiveFinite(const Dictionary& d, const std::string& key, const std::string& what)
 {
-    const double x = d.get<double>(key);
-    if (!(x > 0) || !std::isfinite(x))
-        throw InputError(d.valueLocation(key), "'" + key + "' must be a positive number (" + what + "), got " + formatNumber(x));
-    return x;
+    return d.get<double>(key, Range::positive().meaning("(" + what + ")"));
 }
 
 /// The halvings that bring `range` to at most `tolerance`, counted the way the bisection does.

@@ -79,10 +79,9 @@ std::size_t collectStudy(const fs::path& root, std::ostream& log)
             options.seriesFactor = pair[1];
         }
         options.statistics.bootstrap.resamples =
-            c.getOrDefault<std::size_t>("bootstrapResamples", options.statistics.bootstrap.resamples);
-        options.statistics.bootstrap.level = c.getOrDefault<double>("confidenceLevel", options.statistics.bootstrap.level);
-        if (!(options.statistics.bootstrap.level > 0 && options.statistics.bootstrap.level < 1))
-            throw InputError(c.valueLocation("confidenceLevel"), "confidenceLevel must be in (0, 1), e.g. 0.95");
+            c.getOrDefault<std::size_t>("bootstrapResamples", options.statistics.bootstrap.resamples, Range::inRange(1, 10000000));
+        options.statistics.bootstrap.level =
+            c.getOrDefault<double>("confidenceLevel", options.statistics.bootstrap.level, Range::inRange(0, 1).openBelow().openAbove().meaning("(e.g. 0.95)"));
         c.checkAllKeysUsed("pdStudy collect");
         for (const auto& f : {options.sweptFactor, options.recordFactor, options.seriesFactor})
             if (!f.empty() && std::find(manifest.factorNames.begin(), manifest.factorNames.end(), f) == manifest.factorNames.end())

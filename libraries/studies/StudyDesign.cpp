@@ -13,8 +13,7 @@ StudyDesign StudyDesign::read(const Dictionary& d)
     s.kind = kind == "zip" ? Kind::zip : kind == "sample" ? Kind::sample : Kind::full;
     if (s.kind == Kind::sample) {
         const Dictionary& c = d.subDict("sampleCoeffs");
-        const auto count = c.get<std::int64_t>("count");
-        if (count < 1) throw InputError(c.valueLocation("count"), "sampleCoeffs/count must be at least 1");
+        const auto count = c.get<std::int64_t>("count", Range::inRange(1, 1000000).meaning("(members)"));
         s.sampleCount = static_cast<std::size_t>(count);
         s.sampleSeed = c.getOrDefault<std::uint64_t>("seed", 1);
     } else if (d.found("sampleCoeffs")) {

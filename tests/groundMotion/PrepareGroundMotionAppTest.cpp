@@ -263,7 +263,7 @@ TEST(PrepareGroundMotionApp, SuiteMembersOfTheWrongClassAreFlaggedOrSkipped)
     RunResult r = run("-case '" + tmp.path().string() + "'", tmp.path());
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.output.find("prepareGroundMotionDict:9:"), std::string::npos) << r.output; // count 0, on line 9
-    EXPECT_NE(r.output.find("count must be a positive"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("keyword 'count'"), std::string::npos) << r.output;
     tmp.write("system/prepareGroundMotionDict", test::readText(tmp.path() / "system/prepareGroundMotionDict").replace(
                                                     test::readText(tmp.path() / "system/prepareGroundMotionDict").find("    bad"),
                                                     std::string("    bad { model stochastic; count 0; }\n").size(), ""));

@@ -190,7 +190,7 @@ TEST(ParticleGenerator, BadInputIsReportedWithItsLocation)
     EXPECT_NE(errorOf("dx 0.5; regions { b { type box; min (0 0); max (1 1); } c { type box; min (0 0 0); max (1 1 1); } }")
                   .find("is 3D but region 'b' is 2D"),
               std::string::npos);
-    EXPECT_NE(errorOf("dx -1; regions { b { type box; min (0 0); max (1 1); } }").find("dx must be positive"), std::string::npos);
+    EXPECT_NE(errorOf("dx -1; regions { b { type box; min (0 0); max (1 1); } }").find("keyword 'dx' in 'blockParticlesDict' must be positive (> 0)"), std::string::npos);
     EXPECT_NE(errorOf("dx 0.5; dxx 1; regions { b { type box; min (0 0); max (1 1); } }").find("'dxx'"), std::string::npos);
     EXPECT_NE(errorOf("dx 0.5; regions { b { type polygon; vertices ((0 0) (1 1) (1 0) (0 1)); } }").find("edges cross"),
               std::string::npos);

@@ -148,7 +148,7 @@ TEST(PdFoam, BadDiskControlIsReportedAtItsLine)
     };
     for (const Bad& bad : std::vector<Bad>{
              {"writeFields (D stress);\n", "writeFields: this case has no field 'stress'; it writes: D U sigma damage failed"},
-             {"purgeWrite -1;\n", "purgeWrite must be >= 0"},
+             {"purgeWrite -1;\n", "keyword 'purgeWrite' in"},
              {"restartInterval 75;\n", "restartInterval 75 must be a whole multiple of writeInterval 50 (50, 100, 150, ...)"},
              {"purgeRestarts 2;\n", "purgeRestarts"},
          }) {
@@ -250,6 +250,7 @@ TEST(PdFoam, BadContactSettingsAreReportedAtTheirLine)
     EXPECT_NE(runPdFoam(dir.path(), "log"), 0);
     const std::string out = log(dir.path(), "log");
     EXPECT_NE(out.find("controlDict:"), std::string::npos) << out;
-    EXPECT_NE(out.find("friction -0.2 is out of its range [0, infinity)"), std::string::npos) << out;
+    EXPECT_NE(out.find("keyword 'friction'"), std::string::npos) << out;
+    EXPECT_NE(out.find("must be >= 0 (contact: the Coulomb friction coefficient; 0: frictionless), not -0.2"), std::string::npos) << out;
     EXPECT_TRUE(timeNames(dir.path()).empty()) << "nothing written";
 }

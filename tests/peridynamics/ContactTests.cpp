@@ -500,10 +500,10 @@ TEST(Contact, BadInputNamesTheFileLineAndRange)
     };
     const std::string friction = errorIn("    type shortRange;\n    friction -0.5;");
     EXPECT_NE(friction.find("system/controlDict:5"), std::string::npos) << friction;
-    EXPECT_NE(friction.find("friction -0.5 is out of its range [0, infinity)"), std::string::npos) << friction;
+    EXPECT_NE(friction.find("keyword 'friction' in 'system/controlDict/contact' must be >= 0"), std::string::npos) << friction;
     const std::string stiffness = errorIn("    type shortRange;\n    stiffnessFactor 0;");
     EXPECT_NE(stiffness.find("system/controlDict:5"), std::string::npos) << stiffness;
-    EXPECT_NE(stiffness.find("(0, infinity)"), std::string::npos) << stiffness;
+    EXPECT_NE(stiffness.find("must be positive (> 0)"), std::string::npos) << stiffness;
     const std::string radius = errorIn("    type shortRange;\n    radiusFactor 2;");
     EXPECT_NE(radius.find("(0, 1.5]"), std::string::npos) << radius;
     const std::string reference = errorIn("    type shortRange;\n    referenceFactor 1;");

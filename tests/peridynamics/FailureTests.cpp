@@ -583,7 +583,8 @@ TEST(Failure, PairStorageLimitIsReadInMiBAndChecked)
     const std::string zero = test::peridynamicPropertiesError("m1 3;\npairStorageLimit 0;\n");
     EXPECT_NE(zero.find("constant/peridynamicProperties"), std::string::npos) << zero;
     EXPECT_NE(zero.find(":2"), std::string::npos) << zero; // the line of the key
-    EXPECT_NE(zero.find("positive number of MiB"), std::string::npos) << zero;
+    EXPECT_NE(zero.find("keyword 'pairStorageLimit'"), std::string::npos) << zero;
+    EXPECT_NE(zero.find("must be in (0, 1099511627776) (MiB), not 0"), std::string::npos) << zero;
     EXPECT_NE(test::peridynamicPropertiesError("pairStorage precomputed;\npairStorageLimit 64;\n").find("pairStorage auto only"),
               std::string::npos);
 }

@@ -307,8 +307,8 @@ TEST(WriteControl, BadValuesAreErrorsAtTheKey)
         std::string text, expected;
     };
     for (const Bad& bad : std::vector<Bad>{
-             {"purgeWrite -1;\n", "system/controlDict:2:1: purgeWrite must be >= 0"},
-             {"purgeRestart -2;\n", "system/controlDict:2:1: purgeRestart must be >= 0"},
+             {"purgeWrite -1;\n", "system/controlDict:2:12: keyword 'purgeWrite' in 'system/controlDict' must be >= 0"},
+             {"purgeRestart -2;\n", "system/controlDict:2:14: keyword 'purgeRestart' in 'system/controlDict' must be >= 0"},
              {"purgeWrite 1.5;\n", "purgeWrite"},
              {"writeInterval 50;\nrestartInterval 75;\n",
               "system/controlDict:3:1: restartInterval 75 must be a whole multiple of writeInterval 50 (50, 100, 150, ...)"},

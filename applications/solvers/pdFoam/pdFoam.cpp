@@ -12,6 +12,7 @@
 #include "core/FoamFile.hpp"
 #include "particles/ParticleOrdering.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
+#include "peridynamics/SolverMemoryEstimate.hpp"
 
 #include <omp.h>
 
@@ -41,6 +42,9 @@ template <int Dim> int solve(const Case& c, const ParticleCloud& cloud)
               << "Read " << (c.constant() / "peridynamicProperties").string() << ": " << properties.describe() << "\n"
               << "Read " << (c.constant() / "g").string() << ": g = (" << g.transpose() << ") m/s^2\n";
 
+    // The bonds and bytes estimated before any is allocated (a dx or horizon far off is refused here).
+    const char* horizonKey = pdDict.findEntry("horizon") ? "horizon" : "horizonFactor";
+    requireSolverMemory(cloud, properties, pdDict.findEntry(horizonKey) ? pdDict.valueLocation(horizonKey) : pdDict.where());
     std::cout << "Building families and the reference configuration ..." << std::endl;
     ExplicitSolver<Dim> solver(cloud, properties, std::move(material), g);
     auto& model = solver.model();
@@ -90,6 +94,10 @@ template <int Dim> int solve(const Case& c, const ParticleCloud& cloud)
     const auto [dt, why] = settings.adjustedDeltaT(wanted);
     if (!why.empty()) std::cout << std::setprecision(9) << "    deltaT = " << dt << " s: " << why << "\n" << std::setprecision(6);
     std::cout << settings.describeOutput(dt, solver.outputFieldNames()) << "\n"; // (an unknown writeFields name stops here)
+    // A step count the step counter holds (an endTime of 1e300 s would wrap it).
+    if (!(settings.endTime / dt < 0x1p62))
+        throw InputError(control.valueLocation("endTime"), "endTime " + formatNumber(settings.endTime) + " s is " + formatNumber(settings.endTime / dt) +
+                                                                " steps of " + formatNumber(dt) + " s: more than the 2^62 a run counts");
 
     bool resumed = false;
     if (settings.startFromLatestTime) {

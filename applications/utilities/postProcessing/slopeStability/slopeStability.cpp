@@ -47,10 +47,9 @@ SeismicSettings readSeismic(const Dictionary& dict)
     s.newmarkOnSeismicCircle = d.getWordOrDefault("newmarkCircle", "static", {"static", "seismic"}) == "seismic";
     s.sliding = d.getWordOrDefault("sliding", "downslope", {"downslope", "symmetric"}) == "symmetric" ? NewmarkSliding::symmetric
                                                                                                     : NewmarkSliding::downslope;
-    s.shakingStart = d.getOrDefault<double>("shakingStart", 0.0);
+    s.shakingStart = d.getOrDefault<double>("shakingStart", 0.0, Range::nonNegative().meaning("(s)"));
     if (s.newmarkOnSeismicCircle && !s.searchSeismicCircle)
         throw InputError(d.valueLocation("newmarkCircle"), "newmarkCircle seismic needs searchSeismicCircle true");
-    if (s.shakingStart < 0) throw InputError(d.valueLocation("shakingStart"), "shakingStart must be >= 0 (s)");
     return s;
 }
 

@@ -52,9 +52,7 @@ Options readOptions(const Dictionary& dict, const Case& c)
     if (dict.found("processing")) o.processing = ProcessingSettings::read(dict.subDict("processing"), fromControlDict);
     if (dict.found("analysis")) {
         const Dictionary& a = dict.subDict("analysis");
-        o.analysis.damping = a.getOrDefault<double>("damping", 0.05);
-        if (!(o.analysis.damping >= 0 && o.analysis.damping < 1))
-            throw InputError(a.entry("damping").where, "damping must be a ratio in [0, 1), e.g. 0.05");
+        o.analysis.damping = a.getOrDefault<double>("damping", 0.05, Range::inRange(0, 1).openAbove().meaning("(a ratio, e.g. 0.05)"));
         if (a.found("periods")) {
             const auto p = a.get<std::vector<double>>("periods");
             if (p.size() != 3 || !(p[0] > 0) || !(p[1] > p[0]) || !(p[2] >= 2) || p[2] != std::floor(p[2]))

@@ -141,9 +141,8 @@ int main(int argc, char** argv)
             std::cout << "Uniform " << first.name << " = " << first.values.front() << " " << first.units << std::endl;
             fields.push_back(std::move(first));
         } else {
-            const auto seed = dict.get<std::int64_t>("seed");
-            if (seed < 0) throw InputError(dict.entry("seed").where, "seed must be >= 0");
-            std::int64_t realisation = dict.getOrDefault<std::int64_t>("realization", 0);
+            const auto seed = dict.get<std::int64_t>("seed", Range::nonNegative());
+            std::int64_t realisation = dict.getOrDefault<std::int64_t>("realization", 0, Range::inRange(0, 0xffffffffLL));
             if (args.found("realization")) realisation = args.optionInteger("realization");
             if (realisation < 0 || realisation > 0xffffffffLL) throw Error("-realization must be in [0, 2^32)");
 
@@ -161,9 +160,7 @@ int main(int argc, char** argv)
                 second->units = unitsOf(x, second->name);
                 resolveMean(x, second->name, second->units, c);
                 secondMarginal = Marginal::fromDictionary(x);
-                coefficient = x.get<double>("coefficient");
-                if (!(coefficient >= -1 && coefficient <= 1))
-                    throw InputError(x.entry("coefficient").where, "coefficient: a correlation in [-1, 1]");
+                coefficient = x.get<double>("coefficient", Range::inRange(-1, 1).meaning("(a correlation)"));
                 if (second->name == first.name)
                     throw InputError(x.entry("field").where, "crossCorrelatedField: a field other than " + first.name);
             }
