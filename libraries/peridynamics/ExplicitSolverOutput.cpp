@@ -68,7 +68,7 @@ void ExplicitSolver<Dim>::write(const Case& c, const std::string& name, double t
     }
     writeTimeMarker(dir, time, name); // last: it marks the write time complete (core/CompleteTimes)
     log << "    wrote " << written << " to " << dir.string()
-        << (DeferredPublication::current() ? " (synced to disk in the background)" : "") << "\n";
+        << (DeferredPublication::current() ? " (synced to disk in the background)" : "") << std::endl; // flushed: a killed run's log ends at its last write time
 }
 
 template <int Dim> void ExplicitSolver<Dim>::writeTimeInfo(const Case& c, const SolverSettings& settings, double dt) const

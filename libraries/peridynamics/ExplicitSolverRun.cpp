@@ -4,6 +4,7 @@
 #include "peridynamics/ExplicitSolver.hpp"
 
 #include "core/TimeDirectories.hpp"
+#include "peridynamics/WriteTimeNames.hpp"
 #include "peridynamics/WriteTimes.hpp"
 
 #include <omp.h>
@@ -79,7 +80,10 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
     };
     const auto wall0 = std::chrono::steady_clock::now();
     const std::int64_t firstStep = s.step;
-    WriteTimes writes(c, settings, dt, outputFieldNames());
+    // (Without a case nothing is written.)
+    const auto names = c ? distinctTimeNamePrecision(settings, dt, c->outputSettings().timePrecision) : TimeNamePrecision{};
+    if (!names.note.empty()) log << "    note: " << names.note << "\n";
+    WriteTimes writes(c, settings, dt, names.precision, outputFieldNames());
     if (c) {
         const std::string resumed = resumedTimeIn(*c);
         if (!resumed.empty()) writes.resumedFrom(resumed, s.step, s.partial, resumed == timeName(now(), writes.timePrecision()));
@@ -202,7 +206,7 @@ template <int Dim> void ExplicitSolver<Dim>::run(const SolverSettings& settings,
     log << "\nEnd: " << steps << " steps in " << wall << " s wall time, "
         << (wall > 0 ? steps * static_cast<double>(model_.nBonds()) / wall : 0.0) << " bond updates per second ("
         << model_.nBonds() << " bonds, " << omp_get_max_threads() << " threads)\n"
-        << "    of which writing " << writes.seconds() << " s (" << writes.count() << " write times)\n";
+        << "    of which writing " << writes.seconds() << " s (" << writes.count() << " write times)" << std::endl;
 }
 
 template void ExplicitSolver<2>::run(const SolverSettings&, double, const Case*, std::ostream&);

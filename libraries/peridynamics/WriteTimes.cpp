@@ -16,9 +16,10 @@ double secondsSince(std::chrono::steady_clock::time_point start)
 }
 } // namespace
 
-WriteTimes::WriteTimes(const Case* c, const SolverSettings& settings, double dt, const std::vector<std::string>& fieldNames)
+WriteTimes::WriteTimes(const Case* c, const SolverSettings& settings, double dt, int timePrecision,
+                       const std::vector<std::string>& fieldNames)
     : case_(c), writeAllFieldsAtEnd_(settings.writeAllFieldsAtEnd), writeEvery_(settings.writeIntervalSteps(dt)),
-      restartEvery_(settings.restartIntervalSteps(dt)), timePrecision_(c ? c->outputSettings().timePrecision : 6),
+      restartEvery_(settings.restartIntervalSteps(dt)), timePrecision_(timePrecision),
       selected_(settings.fieldsToWrite(fieldNames)), every_(fieldNames.size(), true)
 {
     if (c) retention_.emplace(*c, settings.purgeWrite, settings.purgeRestart);

@@ -29,7 +29,8 @@ public:
 
     /// For case c (nullptr: nothing is written), time step dt and the solver's fields `fieldNames`
     /// (a writeFields name not among them is an InputError here).
-    WriteTimes(const Case* c, const SolverSettings& settings, double dt, const std::vector<std::string>& fieldNames);
+    /// timePrecision: the digits of the folder names (distinctTimeNamePrecision's, WriteTimeNames.hpp).
+    WriteTimes(const Case* c, const SolverSettings& settings, double dt, int timePrecision, const std::vector<std::string>& fieldNames);
 
     /// The run resumed from the restart in time directory `name` of the case; `atCurrentTime`: it
     /// is the state now (a run that ends there need not rewrite it).
