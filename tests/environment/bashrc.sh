@@ -20,12 +20,14 @@ got=$(clean bash -c "OMP_NUM_THREADS=5; . '$src/etc/bashrc' && echo \$OMP_NUM_TH
 got=$(clean bash -c ". '$src/etc/bashrc' && echo \${OMP_NUM_THREADS-unset}")
 [ "$got" = unset ] || no "etc/bashrc set OMP_NUM_THREADS=$got (the OpenMP runtime's default, the cores the process may use, is meant)"
 
-# The applications on PATH, from this build; the tools of bin/ too.
+# The applications on PATH, from this build; the tools of bin/ too (not those of bin/tools/, the
+# developers' scripts, run by their path).
 for app in "${apps[@]}"; do
     got=$(clean bash -c ". '$src/etc/bashrc' && command -v $app")
     [ "$got" = "$build/bin/$app" ] || no "$app on PATH is '$got', expected $build/bin/$app"
 done
 for tool in "$src"/bin/*; do
+    [ -f "$tool" ] || continue
     got=$(clean bash -c ". '$src/etc/bashrc' && command -v $(basename "$tool")")
     [ "$got" = "$tool" ] || no "$(basename "$tool") on PATH is '$got', expected $tool"
 done
@@ -43,7 +45,7 @@ done
 
 # Completion: every executable of build/bin and bin/ is completed, with its options from -help.
 for f in "$build"/bin/* "$src"/bin/*; do
-    [ -x "$f" ] || continue
+    [ -f "$f" ] && [ -x "$f" ] || continue
     name=$(basename "$f")
     got=$(clean bash -c ". '$src/etc/bashrc' && . '$src/etc/bash_completion' && complete -p $name" 2>&1)
     case $got in *_periSlide_complete*) ;; *) no "bash completion does not complete $name ($got)" ;; esac
