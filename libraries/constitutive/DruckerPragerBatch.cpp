@@ -200,7 +200,7 @@ template <bool PlaneStrain> void DruckerPrager::integrateBatch(const Batch& b) c
     // lanes: the lanes left to the scalar code keep their epsBar here (correct() below reads it) and
     // get their c, phi, psi from correct(). (Stored even without hardening, where they do not
     // change: a solver may have set the initial values alone, by name, or restarted from a state
-    // with other hardening moduli; skipping these stores saved about 1 % of a step.)
+    // with other hardening moduli.)
     store(select(returned, epsBar + sqrtTwoThirds * select(coneOk, dgamma, dgammaApex), epsBar), variableRow(equivalentPlasticStrain));
     store(cN, variableRow(cohesion));
     store(phiN, variableRow(frictionAngle));

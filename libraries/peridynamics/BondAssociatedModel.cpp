@@ -498,10 +498,9 @@ void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, 
     for (std::size_t A = A0; A < A1; ++A) invertedFlag_[A] = 0;
     std::size_t owner = A0; // of the bonds below: the particles' bonds are consecutive
     for (std::int64_t b = first; b < last; b += stressLanes) {
-        // The stress and F rows of the batch after next, into L1: the update's loads of them were
-        // its hottest instructions (the rows come from beyond L2; 3 % a step measured). Within the
-        // rows (each is nBonds + stressLanes long). (Prefetching the internal variables' rows as
-        // well, or 4 batches ahead, measured no faster.)
+        // The stress and F rows of the batch after next, into L1: the update's loads of them are
+        // its hottest instructions (the rows come from beyond L2). Within the rows (each is
+        // nBonds + stressLanes long).
         const std::int64_t ahead = std::min<std::int64_t>(b + 2 * stressLanes, static_cast<std::int64_t>(state.stride) - stressLanes);
         for (int line = 0; line < stressLanes; line += 8) {
             for (const int k : kernels::inPlaneAndZz) __builtin_prefetch(state.stress.data() + k * state.stride + ahead + line, 1, 3);
