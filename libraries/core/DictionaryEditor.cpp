@@ -178,7 +178,10 @@ const Entry& entryAtPath(const Dictionary& dict, const std::string& keyPath)
             if (!e->isDictionary()) throwNotADictionary(*e, parts, i - 1);
             d = e->dict.get();
         }
-        e = &d->entry(parts[i]); // a missing key: the keys there and a "did you mean"
+        // Found without a look-up of the key log: the path is the user's (a study's entry, pdDictionary's
+        // argument), not a key of an application (tests/dictionaryKeys).
+        e = d->findEntry(parts[i]);
+        if (!e) e = &d->entry(parts[i]); // throws: the keys there and a "did you mean"
     }
     return *e;
 }
