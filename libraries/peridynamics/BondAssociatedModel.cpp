@@ -653,18 +653,7 @@ void BondAssociatedModel<Dim>::forcesFromStress(const std::vector<Vec>& x, BondS
 
 template <int Dim> std::vector<SymmTensor> BondAssociatedModel<Dim>::averageStress(const BondState<Dim>& state) const
 {
-    std::vector<SymmTensor> out(nParticles());
-    for (std::size_t A = 0; A < nParticles(); ++A) {
-        int count = 0;
-        for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b) {
-            if (!state.intact[b]) continue;
-            for (int c = 0; c < 6; ++c) out[A].component[c] += state.stress[c * state.stride + b];
-            ++count;
-        }
-        if (count > 0)
-            for (auto& c : out[A].component) c /= count;
-    }
-    return out;
+    return this->meanIntactBondStress(state);
 }
 
 template <int Dim> std::string BondAssociatedModel<Dim>::storageSummary() const

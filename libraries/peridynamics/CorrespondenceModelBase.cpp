@@ -55,6 +55,23 @@ template <int Dim> void CorrespondenceModelBase<Dim>::gatherForces(std::vector<V
     for (std::int64_t A = 0; A < n; ++A) f[A] = this->forceDensity(A);
 }
 
+template <int Dim>
+std::vector<SymmTensor> CorrespondenceModelBase<Dim>::meanIntactBondStress(const BondState<Dim>& state) const
+{
+    std::vector<SymmTensor> out(nParticles());
+    for (std::size_t A = 0; A < nParticles(); ++A) {
+        int count = 0;
+        for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b) {
+            if (!state.intact[b]) continue;
+            for (int c = 0; c < 6; ++c) out[A].component[c] += state.stress[c * state.stride + b];
+            ++count;
+        }
+        if (count > 0)
+            for (auto& c : out[A].component) c /= count;
+    }
+    return out;
+}
+
 template class CorrespondenceModelBase<2>;
 template class CorrespondenceModelBase<3>;
 

@@ -37,6 +37,9 @@ protected:
                             const std::string& model);
     /// f[A] = forceDensity(A) for every particle (each by one thread: any thread count, same bits).
     void gatherForces(std::vector<Vec>& f) const;
+    /// The mean Cauchy stress of each particle's intact bonds (the output of the bond-associated
+    /// models, fast and reference alike).
+    std::vector<SymmTensor> meanIntactBondStress(const BondState<Dim>& state) const;
 
     const ConstitutiveModel& material_;
     const ConstitutiveModel* stressUpdate_; // material_, or its elastic part in an elasticOnly stage
