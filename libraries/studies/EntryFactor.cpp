@@ -5,7 +5,7 @@
 //         type    entry;
 //         file    "system/prepareGroundMotionDict";   // relative to the case
 //         entry   processing/targetPGA;               // a key path through sub-dictionaries (it must be there,
-//                                                     // or its sub-dictionary made by a setting of the study)
+//                                                     // or be made, or its sub-dictionary, by a setting of the study)
 //         values  (0.2 0.3 0.4 0.5);
 //         // inMemberName false;    // leave it out of the member names (e.g. zipped with another)
 //     }
@@ -17,15 +17,17 @@ namespace periSlide {
 
 namespace {
 
-/// Whether a setting of `file` creates the sub-dictionary that holds `entry` (for a/b/c: a setting
-/// a/b/x).
+/// Whether a setting of `file` creates `entry` itself, or the sub-dictionary that holds it (for a/b/c:
+/// a setting a/b/x).
 bool createdBySettings(const std::vector<EntryEdit>& settings, const std::string& file, const std::string& entry)
 {
     const auto slash = entry.rfind('/');
-    if (slash == std::string::npos) return false;
-    const std::string parent = entry.substr(0, slash + 1);
-    for (const EntryEdit& e : settings)
-        if (e.file == file && e.entry.compare(0, parent.size(), parent) == 0) return true;
+    const std::string parent = slash == std::string::npos ? std::string() : entry.substr(0, slash + 1);
+    for (const EntryEdit& e : settings) {
+        if (e.file != file) continue;
+        if (e.entry == entry) return true; // the setting adds the entry itself, the factor varies it
+        if (!parent.empty() && e.entry.compare(0, parent.size(), parent) == 0) return true;
+    }
     return false;
 }
 

@@ -112,6 +112,28 @@ TEST(StudyFactor, AnEntryFactorMaySetAKeyInASubDictionaryTheSettingsCreate)
                  InputError);
 }
 
+TEST(StudyFactor, AnEntryFactorMayVaryAKeyTheSettingsAdd)
+{
+    // The softening study: a setting adds a key the base case lacks (residualCohesion beside
+    // softeningDisplacement), a factor varies it; the factor's level wins over the setting.
+    Base b;
+    const std::string settings = "settings { residual { file \"system/controlDict\"; entry residualCohesion; value 2500; } }\n";
+    const StudyManifest m =
+        b.make("cr { type entry; file \"system/controlDict\"; entry residualCohesion; values (5000 2500); }", settings);
+    EXPECT_EQ(names(m), (std::vector<std::string>{"cr5000", "cr2500"}));
+    EXPECT_EQ(readDictionaryFile(memberPath(b.study, "cr5000") / "system/controlDict").get<double>("residualCohesion"), 5000.0);
+    EXPECT_EQ(readDictionaryFile(memberPath(b.study, "cr2500") / "system/controlDict").get<double>("residualCohesion"), 2500.0);
+    // A setting of another key, or of the same key in another file, does not make it.
+    Base c;
+    EXPECT_THROW(c.make("cr { type entry; file \"system/controlDict\"; entry residualCohesion; values (1); }",
+                        "settings { other { file \"system/controlDict\"; entry residualCohesio; value 1; } }\n"),
+                 InputError);
+    Base d;
+    EXPECT_THROW(d.make("cr { type entry; file \"system/controlDict\"; entry residualCohesion; values (1); }",
+                        "settings { other { file \"system/setCohesionFieldDict\"; entry residualCohesion; value 1; } }\n"),
+                 InputError);
+}
+
 TEST(StudyFactor, ChooseTakesTheRealisationsWhoseRunoutLiesNearestTheMeanOfAnEarlierStudy)
 {
     // An earlier study whose five members' run-outs are 2, 3, 4.5, 5, 6 (realisations 0-4): mean
