@@ -66,6 +66,18 @@ public:
     /// dissipates does not shrink with the particle spacing. Others ignore it.
     virtual void regularise(double /*horizon*/) {}
 
+    /// An over-nonlocal internal variable (Vermeer & Brinkgreve 1994; Galavi & Schweiger 2010): the
+    /// bonds' variable `source` (e.g. the equivalent plastic strain), and `target`, which the solver
+    /// sets before every step, from the previous step's values (explicit), to
+    ///   q[target] = weight (<v>_delta - v),   v = q[source] of the bond,
+    /// <v>_delta the family average (peridynamics/NonlocalAverage) of the particles' mean v over their
+    /// intact bonds; the model then drives its strength with v + q[target] = (1 - weight) v + weight <v>.
+    /// target < 0 (the default): none.
+    struct NonlocalVariable {
+        int source = -1, target = -1;
+        double weight = 0;
+    };
+    virtual NonlocalVariable nonlocalVariable() const { return {}; }
     /// Eq. 43-44: stress <- stress + Delta sigma(strainIncrement, q). `stress` enters as the
     /// objective (rotated) stress of the previous step and leaves as the stress of the new step;
     /// `q` holds this bond's nInternalVariables() values. Called concurrently for different bonds:

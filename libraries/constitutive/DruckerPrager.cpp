@@ -188,6 +188,7 @@ DruckerPrager::DruckerPrager(const Parameters& p) : par_(p)
         throw Error("DruckerPrager: Hc " + formatNumber(p.Hc) + " softens too steeply for a unique return (need Hc > " +
                     formatNumber(steepestCohesionSoftening(p)) + ")");
     if (!(p.tensionCutoff >= 0)) throw Error("DruckerPrager: the tension cut-off must be >= 0");
+    if (!(p.nonlocalWeight >= 0 && p.nonlocalWeight <= 10)) throw Error("DruckerPrager: the nonlocal weight must be in [0, 10]");
     phi0Coefficients_ = yieldCoefficients(p, p.frictionAngle * degree);
     psi0Coefficients_ = yieldCoefficients(p, p.dilationAngle * degree);
     phi0Potential_ = potentialCoefficient(p, p.frictionAngle * degree);
@@ -274,6 +275,14 @@ DruckerPrager::Parameters readParameters(const Dictionary& d)
                                  formatNumber(p.Hc));
     }
     p.tensionCutoff = d.found("tensionCutoff") ? getChecked(d, "tensionCutoff", 0, inf, false, false, ">= 0 (Pa)") : inf;
+    if (d.found("nonlocalSoftening")) {
+        const Dictionary& n = d.subDict("nonlocalSoftening");
+        n.getWord("averaging", {"family"});
+        p.nonlocalWeight = getChecked(n, "weight", 0, 10, true, false, "in (0, 10] (1: the nonlocal average, 2: over-nonlocal, the usual)");
+        if (p.Hc == 0 && p.Hphi == 0 && p.Hpsi == 0 && !(p.softeningDisplacement > 0))
+            throw InputError(d.entry("nonlocalSoftening").where,
+                             "'nonlocalSoftening' needs a softening or hardening (softeningDisplacement, or Hc, Hphi, Hpsi)");
+    }
     return p;
 }
 } // namespace
@@ -324,8 +333,16 @@ double DruckerPrager::potentialCoefficient(double degrees) const
 
 std::vector<std::string> DruckerPrager::internalVariableNames() const
 {
-    return {"initialCohesion",         "initialFrictionAngle", "initialDilationAngle", "equivalentPlasticStrain",
-            "cohesion",                "frictionAngle",        "dilationAngle"};
+    std::vector<std::string> names{"initialCohesion", "initialFrictionAngle", "initialDilationAngle", "equivalentPlasticStrain",
+                                   "cohesion",        "frictionAngle",        "dilationAngle"};
+    if (par_.nonlocalWeight > 0) names.push_back("nonlocalShift");
+    return names;
+}
+
+ConstitutiveModel::NonlocalVariable DruckerPrager::nonlocalVariable() const
+{
+    if (!(par_.nonlocalWeight > 0)) return {};
+    return {equivalentPlasticStrain, nonlocalShift, par_.nonlocalWeight};
 }
 
 void DruckerPrager::initialiseInternalVariables(InternalVariables q) const
@@ -340,6 +357,7 @@ void DruckerPrager::setInitialStrength(InternalVariables q, double c0, double ph
     q[initialDilationAngle] = psi0;
     q[dilationAngle] = std::min(psi0, phi0); // as strengthAt() gives it: no dilation beyond friction
     q[equivalentPlasticStrain] = 0.0;
+    if (par_.nonlocalWeight > 0) q[nonlocalShift] = 0.0;
 }
 
 void DruckerPrager::applyParticleField(const std::string& name, double value, InternalVariables q) const
@@ -355,8 +373,9 @@ void DruckerPrager::applyParticleField(const std::string& name, double value, In
     setInitialStrength(q, c0, phi0, psi0);
 }
 
-std::array<double, 3> DruckerPrager::strengthAt(InternalVariables q, double epsBar) const
+std::array<double, 3> DruckerPrager::strengthAt(InternalVariables q, double plasticStrain) const
 {
+    const double epsBar = softeningVariable(q, plasticStrain);
     const double phi = evolve(q[initialFrictionAngle], par_.Hphi, par_.residualFrictionAngle, epsBar).value;
     const double psi = evolve(q[initialDilationAngle], par_.Hpsi, par_.residualDilationAngle, epsBar).value;
     // psi <= phi on the whole path (softening phi can pass a slower-softening psi; a per-bond psi0 may
@@ -432,7 +451,7 @@ double DruckerPrager::plasticReturn(const Eigen::Matrix3d& sTrial, double sNorm,
         double r, drdGamma;
     };
     auto residual = [&](double dgamma) {
-        const double epsBar = epsBarN + sqrtTwoThirds * dgamma;
+        const double epsBar = softeningVariable(q, epsBarN + sqrtTwoThirds * dgamma);
         const Evolved c = evolve(q[initialCohesion], par_.Hc, par_.residualCohesion, epsBar);
         const Evolved phi = evolve(q[initialFrictionAngle], par_.Hphi, par_.residualFrictionAngle, epsBar);
         Evolved psi = evolve(q[initialDilationAngle], par_.Hpsi, par_.residualDilationAngle, epsBar);
@@ -519,6 +538,8 @@ std::string DruckerPrager::describe() const
            << par_.softeningBandWidth << " x delta = " << par_.softeningBandWidth * regularisedHorizon_ << " m";
     os << ")";
     if (std::isfinite(par_.tensionCutoff)) os << ", tension cut-off p <= " << par_.tensionCutoff << " Pa";
+    if (par_.nonlocalWeight > 0)
+        os << ", nonlocal softening: strength of (1 - m) epsBar + m <epsBar>_delta, m " << par_.nonlocalWeight;
     return os.str();
 }
 

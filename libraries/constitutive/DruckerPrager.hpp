@@ -92,6 +92,20 @@
 // random field) keeps the modulus and reaches c_r after u_r (c0_bond - c_r) / (c0 - c_r). Excludes Hc, Hphi, Hpsi. A u_r so small that the return is no longer unique (UNIQUENESS) is an
 // error of regularise() naming the key and the smallest u_r allowed.
 //
+// NONLOCAL SOFTENING (`nonlocalSoftening { averaging family; weight m; }`, optional, with a softening):
+// the strength is a function of the over-nonlocal variable of Vermeer & Brinkgreve (1994) (Galavi &
+// Schweiger 2010 for Mohr-Coulomb softening), instead of the bond's own epsBar:
+//   epsBar* = (1 - m) epsBar + m <epsBar>_delta,
+// <epsBar>_delta the family average, with the case's influence function, of the particles' epsBar
+// (each the mean over its intact bonds). m = 1 is the plain nonlocal average, m > 1 (2 is usual)
+// over-nonlocal: the local part then hardens, which keeps the band from narrowing to one spacing.
+// The average is explicit: the solver computes it once per step from the previous step's values
+// (nonlocalVariable()) and stores m (<epsBar> - epsBar) per bond in the internal variable
+// nonlocalShift, so that the strength in the step is strengthAt(epsBar + shift), the step's own
+// increment of epsBar entering as in the local model (the return and its uniqueness unchanged); at
+// the start of every step epsBar + shift is epsBar* exactly. epsBar* is bounded below by 0 (the
+// strength is never raised above its initial value). equivalentPlasticStrain stays the bond's own.
+//
 // APEX. When the trial stress lies beyond the apex of the cone (the cone return would need
 // ||s|| < 0: cohesionless sand in extension, any soil under enough mean tension), the stress returns
 // to the apex: s = 0, p = A c / B (zero for c = 0). The deviatoric plastic strain is then the whole
@@ -113,10 +127,11 @@
 // PLANE STRAIN keeps sigma_zz: the model works on full 3x3 tensors; a plane-strain strain increment
 // simply has zero zz, xz and yz components, and sigma_zz follows from the elastic and plastic parts.
 //
-// INTERNAL VARIABLES per bond (nInternalVariables() = 7; names as in internalVariableNames()):
+// INTERNAL VARIABLES per bond (nInternalVariables() = 7, 8 with nonlocalSoftening; names as in
+// internalVariableNames()):
 //   0 initialCohesion (Pa)        1 initialFrictionAngle (deg)   2 initialDilationAngle (deg)
 //   3 equivalentPlasticStrain (-) 4 cohesion (Pa)                5 frictionAngle (deg)
-//   6 dilationAngle (deg)
+//   6 dilationAngle (deg)         7 nonlocalShift (-, with nonlocalSoftening: m (<epsBar> - epsBar))
 // The initial strength c0, phi0, psi0 is an internal variable so that a solver can set it per bond
 // from per-particle fields (the random cohesion field of setCohesionField, 0/cohesion): after
 // initialiseInternalVariables(q) (the uniform values of constant/materialProperties), either call
@@ -148,9 +163,11 @@
 //     tensionCutoff          0;   // Pa, largest mean stress (optional, default: none)
 //     softeningDisplacement  0.1; // m: softening per unit displacement across a band of
 //     softeningBandWidth     2;   //  softeningBandWidth horizons, to the residual values above (no Hc, Hphi, Hpsi)
+//     nonlocalSoftening { averaging family; weight 2; }   // optional: see NONLOCAL SOFTENING
 
 #include "constitutive/ConstitutiveModel.hpp"
 
+#include <algorithm>
 #include <array>
 #include <limits>
 
@@ -173,6 +190,8 @@ public:
         // Regularised softening (see REGULARISED SOFTENING): > 0 when given per unit displacement.
         double softeningDisplacement = 0; // m of plastic shear displacement across the band
         double softeningBandWidth = 2;    // the band's width in horizons
+        // Over-nonlocal softening (see NONLOCAL SOFTENING): the weight m of the family average, 0 = local.
+        double nonlocalWeight = 0;
     };
 
     /// Indices into a bond's internal variables q.
@@ -184,7 +203,8 @@ public:
         cohesion,
         frictionAngle,
         dilationAngle,
-        nVariables
+        nVariables,
+        nonlocalShift = nVariables // with nonlocalSoftening only: m (<epsBar>_delta - epsBar), set by the solver
     };
 
     /// Throws Error on inconsistent parameters.
@@ -198,7 +218,7 @@ public:
     double shearModulus() const override { return mu_; }
     const Parameters& parameters() const { return par_; }
 
-    int nInternalVariables() const override { return nVariables; }
+    int nInternalVariables() const override { return nVariables + (par_.nonlocalWeight > 0 ? 1 : 0); }
     std::vector<std::string> internalVariableNames() const override;
     /// The uniform initial strength of the dictionary, zero plastic strain.
     void initialiseInternalVariables(InternalVariables q) const override;
@@ -253,6 +273,14 @@ public:
     std::string describe() const override;
     /// The moduli of a softening given by softeningDisplacement, for horizon delta (REGULARISED SOFTENING).
     void regularise(double horizon) override;
+    /// With nonlocalSoftening: source equivalentPlasticStrain, target nonlocalShift, the weight m.
+    NonlocalVariable nonlocalVariable() const override;
+    /// The variable the strength is a function of: epsBar, or with nonlocalSoftening
+    /// max(0, epsBar + q[nonlocalShift]) = (1 - m) epsBar + m <epsBar>_delta at the start of a step.
+    double softeningVariable(InternalVariables q, double epsBar) const
+    {
+        return par_.nonlocalWeight > 0 ? std::max(0.0, epsBar + q[nonlocalShift]) : epsBar;
+    }
 
 private:
     /// The return from the trial state (deviator sTrial of norm sNorm, mean stress pTrial) to the cone,

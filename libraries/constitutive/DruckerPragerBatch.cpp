@@ -82,9 +82,15 @@ template <bool PlaneStrain> void DruckerPrager::integrateBatch(const Batch& b) c
     // coefficients A, B of phi where phi is one of the two cached angles (what coefficients() does).
     const double phiDict = par_.frictionAngle, psiDict = par_.dilationAngle;
     const Coefficients atPhi0 = phi0Coefficients_, atPsi0 = psi0Coefficients_;
-    const Wide cN = evolved(c0, par_.Hc, par_.residualCohesion, epsBar);
-    const Wide phiN = evolved(phi0, par_.Hphi, par_.residualFrictionAngle, epsBar);
-    const Wide psiUnclamped = evolved(psi0, par_.Hpsi, par_.residualDilationAngle, epsBar);
+    // (With nonlocalSoftening the strength's variable is max(0, epsBar + shift), as softeningVariable().)
+    Wide kappa = epsBar;
+    if (par_.nonlocalWeight > 0) {
+        const Wide shifted = epsBar + loadWide(variableRow(nonlocalShift));
+        kappa = select(shifted > 0.0, shifted, wideOf(0.0));
+    }
+    const Wide cN = evolved(c0, par_.Hc, par_.residualCohesion, kappa);
+    const Wide phiN = evolved(phi0, par_.Hphi, par_.residualFrictionAngle, kappa);
+    const Wide psiUnclamped = evolved(psi0, par_.Hpsi, par_.residualDilationAngle, kappa);
     const Wide psiN = select(phiN < psiUnclamped, phiN, psiUnclamped); // std::min(psi, phi)
     const WideMask isPhi0 = phiN == phiDict, isPsi0 = ~isPhi0 & (phiN == psiDict);
     Wide A = select(isPhi0, wideOf(atPhi0.A), select(isPsi0, wideOf(atPsi0.A), wideOf(0.0)));

@@ -57,6 +57,42 @@ ExplicitSolver<Dim>::ExplicitSolver(const ParticleCloud& cloud, const Peridynami
     force_.assign(state_.x.size(), Vec::Zero());
     referenceFingerprint_ = referenceFingerprint<Dim>(model_.referencePositions(), model_.volumes());
     if (setup_.contact) useContact(*setup_.contact);
+    nonlocalVariable_ = material_->nonlocalVariable();
+    if (nonlocalVariable_.target >= 0) {
+        std::vector<Vector3> X(model_.referencePositions().size(), Vector3::Zero());
+        for (std::size_t i = 0; i < X.size(); ++i) X[i].template head<Dim>() = model_.referencePositions()[i];
+        nonlocalAverage_ = NonlocalAverage(model_.families(), X, model_.volumes(),
+                                           InfluenceFunction::byName(properties.influenceFunction, properties.horizon));
+    }
+}
+
+template <int Dim> void ExplicitSolver<Dim>::updateNonlocalVariable()
+{
+    // v of every particle (the mean over its intact bonds, as the output averages it), its family
+    // average, and per bond weight (<v> - v_bond).
+    const Families& f = model_.families();
+    auto& bonds = state_.bonds;
+    const std::size_t stride = bonds.stride;
+    const double* v = bonds.internal.data() + static_cast<std::size_t>(nonlocalVariable_.source) * stride;
+    double* shift = bonds.internal.data() + static_cast<std::size_t>(nonlocalVariable_.target) * stride;
+    const auto n = static_cast<std::int64_t>(f.nParticles());
+    particleMean_.resize(f.nParticles());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+        double sum = 0;
+        int count = 0;
+        for (std::int64_t b = f.offsets[i]; b < f.offsets[i + 1]; ++b)
+            if (bonds.intact[b]) {
+                sum += v[b];
+                ++count;
+            }
+        particleMean_[i] = count > 0 ? sum / count : 0.0;
+    }
+    nonlocalAverage_.apply(particleMean_, nonlocalMean_);
+    const double weight = nonlocalVariable_.weight;
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+        for (std::int64_t b = f.offsets[i]; b < f.offsets[i + 1]; ++b) shift[b] = weight * (nonlocalMean_[i] - v[b]);
 }
 
 template <int Dim> void ExplicitSolver<Dim>::applyParticleFields(const ParticleFields& fields)
@@ -154,6 +190,7 @@ template <int Dim> void ExplicitSolver<Dim>::step(double dt, double c, const Vec
     // Every bond at the new positions (stress update, eq. 37-46, and force states), then failure
     // (section 2.3): bonds stretched beyond their limit and inverted particles, with the force
     // states of every particle that lost bonds recomputed.
+    if (nonlocalVariable_.target >= 0) updateNonlocalVariable();
     model_.updateBonds(s.x, s.bonds);
     if (setup_.failure) {
         const auto events = setup_.failure->apply(s.x, s.bonds, model_);

@@ -12,6 +12,7 @@
 #include "core/Case.hpp"
 #include "core/TimeSeriesTable.hpp"
 #include "peridynamics/BondAssociatedModel.hpp"
+#include "peridynamics/NonlocalAverage.hpp"
 #include "peridynamics/PeridynamicModel.hpp"
 #include "peridynamics/ParticlePropertyFields.hpp"
 #include "peridynamics/SolverSetup.hpp"
@@ -142,6 +143,12 @@ private:
     SolverState<Dim> state_;
     std::vector<Vec> force_;
     std::optional<ShortRangeContact<Dim>> contact_;
+    /// The material's over-nonlocal variable (ConstitutiveModel::nonlocalVariable), set before each
+    /// step from the previous step's values; none when the material has none.
+    void updateNonlocalVariable();
+    ConstitutiveModel::NonlocalVariable nonlocalVariable_;
+    NonlocalAverage nonlocalAverage_;
+    std::vector<double> particleMean_, nonlocalMean_;
     std::vector<Vec> contactForce_; // contact force density of the step
     double rho_ = 0, dx_ = 0, height_ = 0, horizon_ = 0;
     std::string referenceFingerprint_; // of the reference positions and volumes, for the restarts

@@ -50,6 +50,13 @@ EOF
 run log.blockParticles blockParticles
 run log.pdFoam pdFoam
 
+# The same block in Drucker-Prager with the over-nonlocal softening, bond-associated, two steps.
+n=$work/blockNonlocal && rm -rf "$n" && mkdir -p "$n/constant" && cp -r system "$n/" && cp -r constant/g constant/particles "$n/constant/" && cd "$n"
+{ header materialProperties; echo 'model druckerPrager; rho 2000; E 2e7; nu 0.3; cohesion 1e4; frictionAngle 30; dilationAngle 0; cone planeStrain; softeningDisplacement 0.1; residualCohesion 5e3; nonlocalSoftening { averaging family; weight 2; }'; } > constant/materialProperties
+{ header peridynamicProperties; echo 'horizon 1.5;'; } > constant/peridynamicProperties
+run log.pdFoam pdFoam
+cd "$c"
+
 # slopeStability with the soil of its own dictionary (the block's material is linear elastic).
 { header slopeStabilityDict; echo 'soil { cohesion 1e4; frictionAngle 30; density 2000; g 9.81; } seismic { searchSeismicCircle true; newmarkCircle static; sliding downslope; shakingStart 0; }'; } > system/slopeStabilityDict
 run log.slopeStability slopeStability
