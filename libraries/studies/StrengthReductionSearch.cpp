@@ -9,6 +9,12 @@
 namespace periSlide {
 
 namespace {
+double toSignificantDigits(double x, int digits)
+{
+    std::ostringstream os;
+    os << std::setprecision(digits) << x;
+    return std::stod(os.str());
+}
 
 double positiveFinite(const Dictionary& d, const std::string& key, const std::string& what)
 {
@@ -126,7 +132,9 @@ StrengthReductionResult bisectStrengthReduction(const StrengthReductionSettings&
     result.upper = s.upper;
     const double slack = slackOf(s);
     while (result.upper - result.lower > s.tolerance + slack) {
-        const double mid = 0.5 * (result.lower + result.upper);
+        // The middle to 12 significant digits: a trial's name (SRF_<value>) and its record then read
+        // 1.465, not the binary midpoint's 1.4649999999999999; far below any tolerance.
+        const double mid = toSignificantDigits(0.5 * (result.lower + result.upper), 12);
         (judged(mid) ? result.upper : result.lower) = mid;
     }
     return result;

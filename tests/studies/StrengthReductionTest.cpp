@@ -98,6 +98,16 @@ TEST(StrengthReductionSearch, ExactHalvingsAndABracketAlreadyNarrowEnough)
     EXPECT_EQ(r.factorOfSafety(), 1.5);
 }
 
+TEST(StrengthReductionSearch, MiddlesAreDecimalsSoThatTrialsAreNamedByTheFactor)
+{
+    // 0.5 * (1.45 + 1.48) is 1.4649999999999999 in binary: the trial would be SRF_1.4649999999999999.
+    ThresholdJudge judge{1.46};
+    const auto r = search(settingsOf("factors (1.42 1.48); tolerance 0.01; criterion { type runout; limit 0.1; }"), judge);
+    std::vector<std::string> names;
+    for (const auto& t : r.trials) names.push_back(formatNumber(t.srf));
+    EXPECT_EQ(names, (std::vector<std::string>{"1.42", "1.48", "1.45", "1.465", "1.4575"}));
+}
+
 TEST(StrengthReductionSearch, ABracketThatDoesNotHoldTheFailureIsAnErrorAtTheFactorsLine)
 {
     const auto s = settingsOf("tolerance 0.02;\nfactors (1.2 2.5);\ncriterion { type runout; limit 0.1; }\n");
