@@ -55,6 +55,37 @@ std::pair<double, double> parseColourRange(const std::string& spec)
     }
 }
 
+PictureOptions::Slice parseSlice(const std::string& spec)
+{
+    const auto colon = spec.find(':');
+    const std::string axis = spec.substr(0, colon);
+    try {
+        if (colon == std::string::npos || axis.size() != 1 || axis[0] < 'x' || axis[0] > 'z') throw std::invalid_argument("axis");
+        std::size_t used = 0;
+        const std::string number = spec.substr(colon + 1);
+        const double value = std::stod(number, &used);
+        if (used != number.size() || !std::isfinite(value)) throw std::invalid_argument("value");
+        return {axis[0] - 'x', value};
+    } catch (const std::exception&) {
+        throw Error("-slice: expected AXIS:VALUE with AXIS x, y or z and VALUE a coordinate in m (e.g. z:10), found '" + spec + "'");
+    }
+}
+
+std::vector<std::size_t> slicedParticles(const ParticleCloud& cloud, const PictureOptions& o)
+{
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+        if (!o.slice || std::abs(cloud.positions[i][o.slice->axis] - o.slice->value) <= 0.5 * cloud.dx * (1 + 1e-9)) out.push_back(i);
+    if (out.empty()) {
+        const auto [lo, hi] = cloud.boundingBox();
+        const int a = o.slice->axis;
+        throw Error("-slice " + std::string(1, char('x' + a)) + ":" + formatNumber(o.slice->value) + ": no particle within dx/2 = " +
+                    formatNumber(0.5 * cloud.dx) + " m of it; the particles' " + std::string(1, char('x' + a)) + " is in [" +
+                    formatNumber(lo[a]) + ", " + formatNumber(hi[a]) + "]");
+    }
+    return out;
+}
+
 std::vector<double> fieldComponent(const std::filesystem::path& file, const std::string& component)
 {
     const std::string cls = fieldClass(file);
@@ -106,6 +137,19 @@ PictureData pictureData(const Case& c, const ParticleCloud& cloud, const TimeDir
             for (std::size_t i = 0; i < d.points.size(); ++i) d.points[i] += (*D)[i];
     const std::string type = fieldClass(fieldFile);
     d.scalar = type == "scalarField" || type == "labelField";
+    if (o.slice || o.view == "top") {
+        // The slice's particles; seen from the top, in order of height (gnuplot draws the last on top).
+        std::vector<std::size_t> order = slicedParticles(cloud, o);
+        if (o.view == "top")
+            std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d.points[a].y() < d.points[b].y(); });
+        PictureData kept;
+        kept.scalar = d.scalar;
+        for (std::size_t i : order) {
+            kept.points.push_back(d.points[i]);
+            kept.values.push_back(d.values[i]);
+        }
+        return kept;
+    }
     return d;
 }
 
@@ -146,29 +190,34 @@ void drawParticlePicture(const Case& c, const ParticleCloud& cloud, const TimeDi
     const PictureData d = pictureData(c, cloud, time, o);
     const auto& points = d.points;
     const auto& values = d.values;
-    const std::string label = d.scalar ? o.field : o.field + "_" + o.component;
+    if (o.view != "side" && o.view != "top") throw Error("-view " + o.view + ": the views are side (x-y) and top (x-z, seen from +y)");
+    const bool top = o.view == "top";
+    const int h = 0, v = top ? 2 : 1; // the coordinates drawn across and up the picture
+    std::string label = d.scalar ? o.field : o.field + "_" + o.component;
+    if (top) label += "_top";
+    if (o.slice) label += "_slice" + std::string(1, char('x' + o.slice->axis)) + formatNumber(o.slice->value);
     const std::string labelAndUnit = labelWithUnit(o.field, d.scalar ? "" : o.component);
     const auto dir = c.postProcessing("plotParticles");
     const auto dat = dir / (label + "_" + time.name + ".dat");
     writeFileAtomically(dat, [&](std::ostream& os) {
-        os << "# x [m]  y [m]  " << labelAndUnit << " at t = " << time.name << " s\n" << std::setprecision(8);
-        for (std::size_t i = 0; i < points.size(); ++i) os << points[i].x() << ' ' << points[i].y() << ' ' << values[i] << '\n';
+        os << "# x [m]  " << (top ? "z" : "y") << " [m]  " << labelAndUnit << " at t = " << time.name << " s\n" << std::setprecision(8);
+        for (std::size_t i = 0; i < points.size(); ++i) os << points[i][h] << ' ' << points[i][v] << ' ' << values[i] << '\n';
     });
 
     // Point size: about one lattice spacing on the picture, so the body looks solid.
     const auto [lo, hi] = o.frame ? *o.frame : extent(cloud, points);
-    const double width = std::max(hi.x() - lo.x(), 1e-12), height = std::max(hi.y() - lo.y(), 1e-12);
+    const double width = std::max(hi[h] - lo[h], 1e-12), height = std::max(hi[v] - lo[v], 1e-12);
     const int pixelsX = 1200;
     const int pixelsY = std::clamp(static_cast<int>(pixelsX * height / width) + 160, 300, 1200);
     const double pointSize = std::clamp(0.9 * cloud.dx / width * pixelsX / 4.5, 0.2, 3.0);
     std::ostringstream plot;
     plot << std::setprecision(6) << "set title '" << label << " at t = " << time.name << " s' noenhanced\n"
-         << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+         << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel '" << (top ? "z" : "y") << " [m]'\n"
          << "set palette defined (0 '#30123b', 0.25 '#4686fb', 0.5 '#1ae4b6', 0.75 '#faba39', 1 '#7a0403')\n"
          << "set cblabel '" << labelAndUnit << "' noenhanced\n";
     if (o.range) plot << "set cbrange [" << o.range->first << ":" << o.range->second << "]\n";
-    plot << "set xrange [" << lo.x() - cloud.dx << ":" << hi.x() + cloud.dx << "]\n"
-         << "set yrange [" << lo.y() - cloud.dx << ":" << hi.y() + cloud.dx << "]\n"
+    plot << "set xrange [" << lo[h] - cloud.dx << ":" << hi[h] + cloud.dx << "]\n"
+         << "set yrange [" << lo[v] - cloud.dx << ":" << hi[v] + cloud.dx << "]\n"
          << "plot " << gnuplotQuoted(dat) << " using 1:2:3 with points pt 7 ps " << pointSize << " lc palette notitle";
     if (!o.overlay.empty()) plot << ", \\\n     " << gnuplotQuoted(o.overlay) << " using 1:2 with lines lw 2 lc rgb 'black' title 'overlay'";
     plot << "\n";

@@ -17,7 +17,24 @@ struct PictureOptions {
     std::optional<std::pair<double, double>> range;
     // The region drawn (lower and upper corner; default: the particles' extent at that time).
     std::optional<std::pair<Vector3, Vector3>> frame;
+    // 3D clouds. The plane drawn: side (x-y, the default, as in 2D) or top (x-z seen from +y, the
+    // particles drawn from the lowest up, so that the picture shows the surface).
+    std::string view = "side";
+    // Only the particles whose reference coordinate along `axis` (0 x, 1 y, 2 z) lies within dx/2
+    // of `value`: one layer of the lattice, e.g. the mid-width section of a 3D slope.
+    struct Slice {
+        int axis = 2;
+        double value = 0;
+    };
+    std::optional<Slice> slice;
 };
+
+/// "AXIS:VALUE" (AXIS x, y or z) -> the slice; an Error says what is wrong.
+PictureOptions::Slice parseSlice(const std::string& spec);
+
+/// The particles a picture draws: all, or those of the slice (none selected is an Error naming the
+/// slice and the cloud's range along its axis).
+std::vector<std::size_t> slicedParticles(const ParticleCloud& cloud, const PictureOptions& options);
 
 /// For pictures of several times that compare: the region that holds the particles at every one
 /// of `times` and, unless `options` fixes it, the colour range of all their values; written into
@@ -36,8 +53,8 @@ std::pair<double, double> parseColourRange(const std::string& spec);
 /// The value of `component` of a field file's entries, one per particle.
 std::vector<double> fieldComponent(const std::filesystem::path& file, const std::string& component);
 
-/// Write postProcessing/plotParticles/<field>[_<component>]_<time>.{dat,gp,png}; the colour bar
-/// names the field's unit (core/FieldUnits).
+/// Write postProcessing/plotParticles/<field>[_<component>][_top][_slice<A><value>]_<time>.{dat,gp,png};
+/// the colour bar names the field's unit (core/FieldUnits). The .dat holds the two coordinates drawn.
 void drawParticlePicture(const Case& c, const ParticleCloud& cloud, const TimeDirectory& time, const PictureOptions& options,
                          std::ostream& log);
 

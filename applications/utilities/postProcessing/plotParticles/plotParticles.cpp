@@ -23,6 +23,8 @@ int main(int argc, char** argv)
         args.addOption("overlay", "FILE", "a file of (x y) lines to draw on top, e.g. the critical circle of slopeStability");
         args.addOption("range", "MIN:MAX", "fix the colour range (default: the field's range over the times drawn)");
         args.addBoolOption("reference", "draw the particles at their reference positions");
+        args.addOption("view", "side|top", "3D: the plane drawn, side (x-y, default) or top (x-z seen from +y: the surface)");
+        args.addOption("slice", "AXIS:VALUE", "3D: only the layer of particles within dx/2 of AXIS = VALUE (reference), e.g. z:10");
         args.parse(argc, argv);
         args.printBanner(std::cout);
 
@@ -37,6 +39,13 @@ int main(int argc, char** argv)
             std::cout << "Overlay " << options.overlay.string() << ": " << checkOverlayFile(options.overlay) << " points\n";
         }
         if (args.found("range")) options.range = parseColourRange(args.option("range"));
+        options.view = args.optionOrDefault("view", "side");
+        if (options.view != "side" && options.view != "top") throw Error("-view " + options.view + ": the views are side and top");
+        if (args.found("slice")) {
+            options.slice = parseSlice(args.option("slice"));
+            std::cout << "Slice " << args.option("slice") << ": " << slicedParticles(cloud, options).size() << " of " << cloud.size()
+                      << " particles\n";
+        }
 
         auto times = selectCaseTimes(c.root(), args.timeOptions(), &std::cout);
         if (times.empty()) throw Error("plotParticles: no time directory selected in " + c.root().string());
