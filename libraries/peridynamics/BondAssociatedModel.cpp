@@ -668,6 +668,26 @@ template <int Dim> std::string BondAssociatedModel<Dim>::storageSummary() const
     return os.str();
 }
 
+template <int Dim> std::vector<ModelArray> BondAssociatedModel<Dim>::arrays() const
+{
+    auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    auto out = Base::referenceArrays();
+    const std::vector<ModelArray> own{{"K_xi^-1", bytes(Kinv_)},
+                                      {"force-state vectors m", bytes(m_)},
+                                      {"energy shares alpha", bytes(alpha_)},
+                                      {"inverse volumes", bytes(inverseVolume_)},
+                                      {"reference intact flags", bytes(intactRef_)},
+                                      {"pair-block offsets", bytes(pairOffset_)},
+                                      {"pair-block owners", bytes(blockOwner_)},
+                                      {"pair blocks", bytes(blocks_)},
+                                      {"private-block flags", bytes(privateBlock_)},
+                                      {"inverted flags", bytes(invertedFlag_)},
+                                      {"force states t", bytes(t_)},
+                                      {"threads' scratch", scratch_.bytes()}};
+    out.insert(out.end(), own.begin(), own.end());
+    return out;
+}
+
 template class BondAssociatedModel<2>;
 template class BondAssociatedModel<3>;
 

@@ -70,6 +70,7 @@ public:
     /// reached pairStorageLimit.
     std::size_t nBlocksOnTheFly() const;
     std::string storageSummary() const override;
+    std::vector<ModelArray> arrays() const override;
 
 
 

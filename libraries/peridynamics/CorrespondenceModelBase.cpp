@@ -72,6 +72,15 @@ std::vector<SymmTensor> CorrespondenceModelBase<Dim>::meanIntactBondStress(const
     return out;
 }
 
+template <int Dim> std::vector<ModelArray> CorrespondenceModelBase<Dim>::referenceArrays() const
+{
+    auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    return {{"reference positions", bytes(X_)},        {"volumes", bytes(volume_)},
+            {"family offsets", bytes(families_.offsets)}, {"family neighbours", bytes(families_.neighbours)},
+            {"reverse bonds", bytes(families_.reverse)},  {"bond volumes", bytes(bondVolume_)},
+            {"influence", bytes(influence_)}};
+}
+
 template class CorrespondenceModelBase<2>;
 template class CorrespondenceModelBase<3>;
 

@@ -40,6 +40,9 @@ protected:
     /// The mean Cauchy stress of each particle's intact bonds (the output of the bond-associated
     /// models, fast and reference alike).
     std::vector<SymmTensor> meanIntactBondStress(const BondState<Dim>& state) const;
+    /// The arrays of the reference configuration above (positions, volumes, families, bond
+    /// volumes, influence), for the models' arrays().
+    std::vector<ModelArray> referenceArrays() const;
 
     const ConstitutiveModel& material_;
     const ConstitutiveModel* stressUpdate_; // material_, or its elastic part in an elasticOnly stage

@@ -29,6 +29,14 @@ public:
         return slot;
     }
 
+    /// Bytes held by all threads' buffers.
+    std::size_t bytes() const
+    {
+        std::size_t n = 0;
+        for (const auto& slot : slots_) n += slot.capacity() * sizeof(T);
+        return n;
+    }
+
 private:
     std::vector<std::vector<T>> slots_;
 };

@@ -30,6 +30,13 @@
 
 namespace periSlide {
 
+/// One array a model holds, for the memory report (pdBenchmark): its name and the bytes it holds
+/// (the vector's capacity).
+struct ModelArray {
+    std::string name;
+    std::size_t bytes = 0;
+};
+
 template <int Dim> class PeridynamicModel {
 public:
     using Vec = Eigen::Matrix<double, Dim, 1>;
@@ -95,6 +102,9 @@ public:
     virtual std::size_t pairBytes() const { return 0; }
     virtual std::size_t nPairs() const { return 0; }
     virtual std::size_t nUniqueBlocks() const { return 0; }
+    /// The model's arrays (reference data, pair blocks, work arrays) and their bytes; empty where
+    /// the model does not list them. The per-bond state is the solver's (BondState::bytes).
+    virtual std::vector<ModelArray> arrays() const { return {}; }
 };
 
 /// The formulations by name (the tables in PeridynamicModel.cpp, so that one registered by another
