@@ -48,7 +48,13 @@ ExplicitSolver<Dim>::ExplicitSolver(const ParticleCloud& cloud, const Peridynami
     dx_ = cloud.dx > 0 ? cloud.dx : properties.horizon / properties.horizonFactor;
     horizon_ = properties.horizon;
     const auto [lo, hi] = cloud.boundingBox();
-    height_ = hi[Dim - 1] - lo[Dim - 1] + dx_;
+    // The height of the body along gravity (the default geostatic damping's column): the last axis,
+    // or the axis of a gravity along another one (a 3D slope extruded from its section along z has
+    // y up).
+    int up = Dim - 1;
+    for (int d = 0; d < Dim; ++d)
+        if (setup_.gravity[d] != 0 && setup_.gravity.squaredNorm() == setup_.gravity[d] * setup_.gravity[d]) up = d;
+    height_ = hi[up] - lo[up] + dx_;
     state_.x = model_.referencePositions();
     state_.origin = state_.x;
     state_.v.assign(state_.x.size(), Vec::Zero());

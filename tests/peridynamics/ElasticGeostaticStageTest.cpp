@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 using namespace periSlide;
 
@@ -117,4 +119,19 @@ TEST(ElasticGeostaticStage, MovesLikeTheElasticPartAndLeavesTheStrengthAlone)
     thenFull->run(stages(true, true), dt, nullptr, log);
     EXPECT_GT(largestPlasticStrain(*thenFull), 1e-6);
     EXPECT_NE(log.str().find("elastic part of druckerPrager only"), std::string::npos) << log.str();
+}
+
+// The default damping of the geostatic stage, 2 omega_1 = pi c_p / H, takes H along gravity: a 3D
+// body whose gravity is along y (a slope extruded from its x-y section along z) gets the height of
+// its y extent, not of its z extent (its width); with gravity along z the z extent, as before.
+TEST(ElasticGeostaticStage, DefaultDampingTakesTheHeightAlongGravity)
+{
+    const auto cloud = test::squareLattice(4, 8, dx, 3); // 2 m x 4 m x 1.5 m
+    PeridynamicProperties p;
+    p.horizon = 3 * dx;
+    const double cp = std::sqrt(LinearElastic(rho, E, nu).pWaveModulus() / rho);
+    const ExplicitSolver<3> yUp(cloud, p, std::make_unique<LinearElastic>(rho, E, nu), Eigen::Vector3d(0, -9.81, 0));
+    EXPECT_NEAR(yUp.defaultDamping(), std::numbers::pi * cp / (8 * dx), 1e-12 * cp);
+    const ExplicitSolver<3> zUp(cloud, p, std::make_unique<LinearElastic>(rho, E, nu), Eigen::Vector3d(0, 0, -9.81));
+    EXPECT_NEAR(zUp.defaultDamping(), std::numbers::pi * cp / (3 * dx), 1e-12 * cp);
 }
