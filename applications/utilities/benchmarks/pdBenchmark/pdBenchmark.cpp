@@ -10,6 +10,11 @@
 // softening of c and phi, so that yielded bonds take the trigonometric path). The loading is gravity
 // switched on at rest with a fixed base, so with Drucker-Prager part of the slope yields: the share of
 // bonds with plastic strain at the end is printed beside the figures.
+// -peridigmBlock runs only the block of Peridigm's own decks (issue 23): 20 x 20 x 20 particles,
+// dx = 1 mm, delta = 3.015 dx, linear elastic, bond-associated, 100 steps; it prints the start-up
+// split (families, the model's reference data, the stable time step's power iteration as pdFoam
+// runs it), bond updates/s, the bytes of the model's arrays and of the bond state per bond, and
+// the process's resident memory (VmRSS, VmHWM of /proc/self/status).
 // It also measures the core's peak rate of double-precision fused multiply-adds and prints what the
 // two pair-block products of a step (N_xi of eq. 14 and the forces, its transpose: 2 Dim^2 FMAs per
 // bond pair) would take at that rate: the floor of the step time on this machine.
@@ -21,6 +26,7 @@
 #include "core/Dictionary.hpp"
 #include "particles/ParticleGenerator.hpp"
 #include "peridynamics/ExplicitSolver.hpp"
+#include "peridynamics/Families.hpp"
 
 #include <omp.h>
 
@@ -29,6 +35,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 
@@ -225,6 +232,101 @@ template <int Dim> void measure(const std::string& name, const ParticleCloud& cl
     }
 }
 
+/// The value of a "Name: N kB" line of /proc/self/status, in bytes (0 where there is none).
+double procStatusBytes(const std::string& name)
+{
+    std::ifstream in("/proc/self/status");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind(name + ":", 0) == 0) return std::stod(line.substr(name.size() + 1)) * 1024.0;
+    return 0;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Processor time of the process since c0, in s: on a loaded machine the wall time includes the
+/// waits for a core.
+double processorSecondsSince(std::clock_t c0) { return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC; }
+
+// Peridigm's block: 20^3 particles, dx = 1 mm, delta = 3.015 dx, linear elastic (as measured
+// against Peridigm 1.5's "Elastic Bond Associated Correspondence" in issue 23).
+void peridigmBlock(int n, int steps)
+{
+    constexpr int Dim = 3;
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    const std::string side = formatNumber(1e-3 * n);
+    const ParticleCloud cloud = generated("dx 1e-3; regions { block { type box; min (0 0 0); max (" + side + " " + side + " " + side + "); } }");
+    PeridynamicProperties props;
+    props.horizonFactor = 3.015;
+    props.horizon = 3.015 * cloud.dx;
+    const double rssBefore = procStatusBytes("VmRSS");
+    auto t0 = std::chrono::steady_clock::now();
+    std::clock_t c0 = std::clock();
+    double familiesSeconds = 0, familiesCpu = 0;
+    {
+        // Timed alone, then freed, so that the resident memory below is the solver's.
+        const Families families = buildFamilies(cloud.positions, Dim, props.horizon);
+        familiesSeconds = secondsSince(t0);
+        familiesCpu = processorSecondsSince(c0);
+    }
+    std::vector<label> base;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+        if (cloud.positions[i][Dim - 1] < cloud.dx) base.push_back(static_cast<label>(i));
+    SolverSetup<Dim> fixedBase;
+    Vec g = Vec::Zero();
+    g[Dim - 1] = -9.81;
+    fixedBase.gravity = g;
+    fixedBase.boundaryConditions.addFixed(base);
+    t0 = std::chrono::steady_clock::now();
+    c0 = std::clock();
+    ExplicitSolver<Dim> solver(cloud, props, std::make_unique<LinearElastic>(2500, 30e6, 0.25), std::move(fixedBase));
+    const double solverSeconds = secondsSince(t0), solverCpu = processorSecondsSince(c0);
+    t0 = std::chrono::steady_clock::now();
+    c0 = std::clock();
+    const double stable = solver.stableTimeStep();
+    const double stableSeconds = secondsSince(t0), stableCpu = processorSecondsSince(c0);
+    auto& model = solver.model();
+    const double nb = static_cast<double>(model.nBonds());
+    std::cout << "Peridigm's block: " << n << "^3 = " << model.nParticles() << " particles, dx = 1 mm, delta = 3.015 dx, "
+              << model.nBonds() << " bonds, " << model.nPairs() << " bond pairs, " << model.nUniqueBlocks()
+              << " distinct neighbourhoods, linear elastic\n"
+              << std::setprecision(3) << "start-up     : families " << familiesSeconds << " s (processor " << familiesCpu
+              << " s; buildFamilies alone), solver " << solverSeconds << " s (processor " << solverCpu
+              << " s; families again, shape tensors K_xi^-1, pair blocks, bond state), stable time step " << stableSeconds
+              << " s (processor " << stableCpu << " s; pdFoam's 30 power iterations of a force evaluation: dt < " << stable
+              << " s, CFL " << solver.cflTimeStep() << " s)\n";
+    omp_set_num_threads(threadCounts.front());
+    const double dt = 0.9 * std::min(stable, solver.cflTimeStep());
+    solver.initialiseAccelerations(g);
+    solver.step(dt, 0.0, g); // warm-up
+    t0 = std::chrono::steady_clock::now();
+    const std::clock_t c1 = std::clock();
+    for (int k = 0; k < steps; ++k) solver.step(dt, 0.0, g);
+    const double wall = secondsSince(t0);
+    const double cpu = static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC;
+    std::cout << "time steps   : " << steps << " on " << threadCounts.front() << " thread(s): " << std::setprecision(4)
+              << wall / steps * 1e3 << " ms/step, " << nb * steps / wall / 1e6 << " M bond updates/s (processor time "
+              << cpu / steps * 1e3 << " ms/step)\n";
+    std::size_t modelBytes = 0;
+    for (const auto& a : model.arrays()) modelBytes += a.bytes;
+    const auto& bonds = solver.state().bonds;
+    const double stateBytes = static_cast<double>((bonds.stress.capacity() + bonds.F.capacity() + bonds.internal.capacity()) * sizeof(double) +
+                                                  bonds.intact.capacity());
+    std::cout << "memory       : model's arrays " << std::setprecision(4) << modelBytes / 1048576.0 << " MiB = "
+              << modelBytes / nb << " bytes a bond; bond state (stress, F, internal variables, intact) "
+              << stateBytes / 1048576.0 << " MiB = " << stateBytes / nb << " bytes a bond; together "
+              << (modelBytes + stateBytes) / nb << " bytes a bond\n";
+    for (const auto& a : model.arrays())
+        if (a.bytes > 0.01 * modelBytes)
+            std::cout << "    " << std::left << std::setw(24) << a.name << std::right << std::setw(8) << std::setprecision(3)
+                      << a.bytes / nb << " bytes a bond\n";
+    std::cout << "resident     : VmRSS " << std::setprecision(4) << procStatusBytes("VmRSS") / 1e6 << " MB (" << rssBefore / 1e6
+              << " MB before the block), VmHWM " << procStatusBytes("VmHWM") / 1e6 << " MB (peak)\n";
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -235,6 +337,8 @@ int main(int argc, char** argv)
         args.addOption("blockSteps", "N", "time steps timed on the 3D block (default 3)");
         args.addOption("blockSize", "N", "particles per edge of the 3D block (default 46: 97,336 particles)");
         args.addBoolOption("noBlock", "skip the 3D block");
+        args.addBoolOption("peridigmBlock", "only Peridigm's block (20^3, dx 1 mm, delta 3.015 dx, linear elastic): start-up, "
+                                            "bond updates/s, bytes a bond, resident memory (-steps: default 100; -threads: default 1)");
         args.addOption("threads", "N", "time only with N threads (default: 1 and 2)");
         args.addOption("material", "NAME", "linearElastic (default), druckerPrager or druckerPragerSoftening");
         args.parse(argc, argv);
@@ -252,6 +356,12 @@ int main(int argc, char** argv)
             throw Error("pdBenchmark: -material must be linearElastic, druckerPrager or druckerPragerSoftening, got '" +
                         materialName + "'");
         if (args.found("threads")) threadCounts = {static_cast<int>(args.optionInteger("threads"))};
+        if (args.found("peridigmBlock")) {
+            if (!args.found("threads")) threadCounts = {1};
+            const int n = args.found("blockSize") ? static_cast<int>(args.optionInteger("blockSize")) : 20;
+            peridigmBlock(n, args.found("steps") ? static_cast<int>(args.optionInteger("steps")) : 100);
+            return 0;
+        }
         const int steps = args.found("steps") ? static_cast<int>(args.optionInteger("steps")) : 2000;
         if (std::any_of(threadCounts.begin(), threadCounts.end(), [](int t) { return t > 1; })) {
             const double ns = coreToCoreRoundTripNs();
