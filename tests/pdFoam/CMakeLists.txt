@@ -1,2 +1,2 @@
 periSlide_add_test_suite(pdFoam DEPENDS particles core)
-add_dependencies(pdFoamTests pdFoam)
+add_dependencies(pdFoamTests pdFoam blockParticles prepareGroundMotion pdDictionary)

@@ -3,7 +3,7 @@
 set(runner ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh)
 # TUTORIAL[:END_TIME]: a tutorial whose full run takes minutes is cut at END_TIME seconds of
 # simulated time (every stage and every utility of its Allrun still runs).
-foreach(entry landslide/seismicSlope:4 validation/gravitySlope:1.5 validation/sandColumnCollapse:0.04)
+foreach(entry landslide/seismicSlope:4 landslide/slope3D:3.5 validation/gravitySlope:1.5 validation/sandColumnCollapse:0.04)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 tutorial)
   set(endTime "")
