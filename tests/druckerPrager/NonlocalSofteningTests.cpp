@@ -72,7 +72,7 @@ TEST(DruckerPragerNonlocalSoftening, TheStrengthFollowsTheOverNonlocalStrain)
     std::vector<double> q(8);
     dp.initialiseInternalVariables(q.data());
     // (own epsBar, family average): the over-nonlocal value 2 <e> - e, bounded below by 0.
-    for (const auto [own, average] : {std::pair{0.002, 0.006}, std::pair{0.01, 0.004}, std::pair{0.0, 0.03}, std::pair{0.004, 0.004}}) {
+    for (const auto& [own, average] : {std::pair{0.002, 0.006}, std::pair{0.01, 0.004}, std::pair{0.0, 0.03}, std::pair{0.004, 0.004}}) {
         q[DruckerPrager::equivalentPlasticStrain] = own;
         q[DruckerPrager::nonlocalShift] = weight * (average - own);
         const double star = std::max(0.0, (1 - weight) * own + weight * average);
