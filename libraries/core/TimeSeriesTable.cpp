@@ -13,6 +13,12 @@ TimeSeriesTable::TimeSeriesTable(std::vector<double> times, std::vector<double> 
 {
     if (times_.size() != values_.size())
         throw Error("time series: " + std::to_string(times_.size()) + " times but " + std::to_string(values_.size()) + " values");
+    // Every row finite: the ordering check below compares neighbours only, so that a NaN in a
+    // table of one row, or a NaN value, would pass it.
+    for (std::size_t i = 0; i < times_.size(); ++i)
+        if (!std::isfinite(times_[i]) || !std::isfinite(values_[i]))
+            throw Error("time series: row " + std::to_string(i) + " (t = " + formatNumber(times_[i]) + ", value " +
+                        formatNumber(values_[i]) + ") is not finite");
     for (std::size_t i = 1; i < times_.size(); ++i)
         if (!(times_[i] > times_[i - 1]))
             throw Error("time series: times must increase strictly; row " + std::to_string(i) + " has t = " +
@@ -73,8 +79,11 @@ TimeSeriesTable TimeSeriesTable::read(const std::filesystem::path& path)
         throw InputError(e.where, err.what());
     }
     table.direction = d.getOrDefault<Vector3>("direction", Vector3::UnitX());
-    if (std::abs(table.direction.norm() - 1.0) > 1e-6)
-        throw InputError(d.entry("direction").where, "direction must be a unit vector");
+    // Written so that a NaN fails it too (NaN compares false with everything).
+    if (!(std::abs(table.direction.norm() - 1.0) <= 1e-6))
+        throw InputError(d.valueLocation("direction"), "keyword 'direction' in '" + d.name() + "' must be a unit vector, not (" +
+                                                           formatNumber(table.direction.x()) + " " + formatNumber(table.direction.y()) +
+                                                           " " + formatNumber(table.direction.z()) + ")");
     table.units = d.getOrDefault<std::string>("units", "m/s^2");
     if (table.units != "m/s^2") throw InputError(d.entry("units").where, "units must be \"m/s^2\" in the solver's table");
     table.description = d.getOrDefault<std::string>("description", "");

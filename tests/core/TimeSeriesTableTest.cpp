@@ -42,3 +42,30 @@ TEST(TimeSeriesTable, FileRoundTrip)
         EXPECT_NE(std::string(e.what()).find("bad:2:1"), std::string::npos) << e.what();
     }
 }
+
+// The ordering check compares neighbours, so that a NaN passed it in a table of one row; a NaN
+// direction passed `|norm - 1| > 1e-6` (false for NaN). Both are refused now.
+TEST(TimeSeriesTable, NonFiniteRowsAreRefusedEvenInATableOfOneRow)
+{
+    EXPECT_THROW(TimeSeriesTable({std::nan("")}, {1.0}), Error);
+    EXPECT_THROW(TimeSeriesTable({0.0}, {std::nan("")}), Error);
+    EXPECT_THROW(TimeSeriesTable({0.0, 1.0}, {0.0, INFINITY}), Error);
+    EXPECT_NO_THROW(TimeSeriesTable({0.5}, {1.0}));
+}
+
+// From a file, a NaN is refused where the number is read (core/Dictionary), with the file and line.
+TEST(TimeSeriesTable, NonFiniteTimeOrDirectionInTheFileIsRefusedWithFileAndLine)
+{
+    test::TemporaryDirectory dir;
+    const auto oneRow = dir.write("oneRow", "FoamFile { class timeSeriesTable; }\nvalues 1((nan 1));\n");
+    const auto direction = dir.write("direction", "FoamFile { class timeSeriesTable; }\ndirection (nan 0 0);\nvalues 1((0 1));\n");
+    const auto notUnit = dir.write("notUnit", "FoamFile { class timeSeriesTable; }\ndirection (1e200 1e200 0);\nvalues 1((0 1));\n");
+    for (const auto& [file, where] : {std::pair{oneRow, "oneRow:2:"}, std::pair{direction, "direction:2:"}, std::pair{notUnit, "notUnit:2:"}}) {
+        try {
+            TimeSeriesTable::read(file);
+            ADD_FAILURE() << file << " was accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+        }
+    }
+}
