@@ -140,11 +140,7 @@ private:
         namespace fs = std::filesystem;
         fs::path target = fileToken.text;
         if (target.is_relative()) target = fs::path(lexer_.fileName()).parent_path() / target;
-        std::ifstream in(target, std::ios::binary);
-        if (!in) throw InputError(fileToken.where, "cannot open the included file '" + target.string() + "'");
-        std::stringstream buffer;
-        buffer << in.rdbuf();
-        std::string text = buffer.str();
+        const std::string text = readIncludedFile(target, fileToken);
         // Entries of the included file go straight into this dictionary; its variables resolve
         // against the same enclosing scopes.
         std::vector<Dictionary*> outer(scopes_.begin(), scopes_.end() - 1);
@@ -153,6 +149,43 @@ private:
         included.expanded_ = expanded_;
         included.parseBody(dict, false, SourceLocation{target.string(), 1, 1});
         expanded_ = included.expanded_;
+    }
+
+    /// The text of an #include'd file. Only a regular file (or a link to one) is read: a device
+    /// such as /dev/zero or /dev/urandom would be read without end, a FIFO would wait for a writer
+    /// and a directory reads as empty text. Its size is capped: a dictionary is a few kB, a
+    /// ground-motion table a few MB; anything larger is a mistake that would fill the memory.
+    static std::string readIncludedFile(const std::filesystem::path& target, const Token& fileToken)
+    {
+        namespace fs = std::filesystem;
+        const std::string name = "'" + target.string() + "'";
+        std::error_code ec;
+        const fs::file_status status = fs::status(target, ec);
+        if (ec || !fs::exists(status)) throw InputError(fileToken.where, "cannot open the included file " + name + " (does it exist?)");
+        if (!fs::is_regular_file(status)) {
+            const char* what = fs::is_directory(status)                                        ? "a directory"
+                               : fs::is_fifo(status)                                           ? "a FIFO (named pipe)"
+                               : fs::is_character_file(status) || fs::is_block_file(status) ? "a device"
+                               : fs::is_socket(status)                                         ? "a socket"
+                                                                                               : "something other than a file";
+            throw InputError(fileToken.where, "#include " + name + ": it is " + what + ", not a regular file; only a file can be included");
+        }
+        std::ifstream in(target, std::ios::binary);
+        if (!in) throw InputError(fileToken.where, "cannot open the included file " + name + " (permissions?)");
+        const auto tooLarge = [&] {
+            return InputError(fileToken.where, "#include " + name + ": the file holds more than " + std::to_string(maxIncludeBytes >> 20) +
+                                                   " MiB, the most an included file may hold (a dictionary is a few kB; is it the file meant?)");
+        };
+        if (const auto size = fs::file_size(target, ec); !ec && size > maxIncludeBytes) throw tooLarge();
+        // Read in pieces, at most one past the cap: the file may grow between the check and the read.
+        std::string text;
+        char piece[1 << 16];
+        while (in.read(piece, sizeof piece) || in.gcount() > 0) {
+            text.append(piece, static_cast<std::size_t>(in.gcount()));
+            if (text.size() > maxIncludeBytes) throw tooLarge();
+        }
+        if (in.bad()) throw InputError(fileToken.where, "cannot read the included file " + name);
+        return text;
     }
 
     /// Append one value item (a token, a list, a substitution) to `out`.
@@ -167,9 +200,11 @@ private:
             return;
         }
         case Token::Kind::Number: {
-            // `N( ... )` and `N{ value }` are sized lists.
+            // `N( ... )` and `N{ value }` are sized lists, N written as digits alone. A signed or
+            // decimal number before a list or `{ ... }` is a value of its own: that is how the
+            // writer keeps `(3 $sub)`, sub a dictionary, from reading back as the uniform list 3{...}.
             const Token& after = lexer_.peek();
-            if (after.isPunctuation('(') || after.isPunctuation('{')) {
+            if ((after.isPunctuation('(') || after.isPunctuation('{')) && isListSize(t.text)) {
                 std::int64_t n = 0;
                 auto [ptr, ec] = std::from_chars(t.text.data(), t.text.data() + t.text.size(), n);
                 if (ec != std::errc() || ptr != t.text.data() + t.text.size() || n < 0)
@@ -293,6 +328,11 @@ private:
         return list;
     }
 
+    static bool isListSize(const std::string& text)
+    {
+        return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+    }
+
     void expect(char c, const std::string& context)
     {
         Token t = lexer_.next();
@@ -364,6 +404,7 @@ private:
     // recurses once per level) or the memory (N{...} and $name copy values: each doubling
     // `b ($a $a);` line doubles the size). Real dictionaries stay far below both.
     static constexpr int maxNesting = 64;
+    static constexpr std::size_t maxIncludeBytes = std::size_t(64) << 20;
     static constexpr std::size_t maxExpandedValues = 100'000;
 
     void enterNested(const SourceLocation& where)
@@ -765,10 +806,18 @@ bool needsQuotes(const std::string& w)
 } // namespace
 
 namespace {
-void writeValueAfter(std::ostream& os, const Value& v, int level, const Value* previous);
+void writeValueAfter(std::ostream& os, const Value& v, int level, const Value* previous, const Value* next);
 }
 
-void writeValue(std::ostream& os, const Value& v, int level) { writeValueAfter(os, v, level, nullptr); }
+void writeValue(std::ostream& os, const Value& v, int level) { writeValueAfter(os, v, level, nullptr, nullptr); }
+
+void writeValues(std::ostream& os, const std::vector<Value>& values, int level)
+{
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (i) os << ' ';
+        writeValueAfter(os, values[i], level, i ? &values[i - 1] : nullptr, i + 1 < values.size() ? &values[i + 1] : nullptr);
+    }
+}
 
 namespace {
 /// A key as it reads back: quoted (a string key) where a bare word would not.
@@ -776,9 +825,11 @@ void writeKey(std::ostream& os, const std::string& key) { writeValue(os, needsQu
 } // namespace
 
 namespace {
-/// Writes v; `previous` is the value written just before it in the same stream or list. A list
-/// after a number is written in brackets: `3 (a b)` would read back as the sized list 3(...).
-void writeValueAfter(std::ostream& os, const Value& v, int level, const Value* previous)
+/// Writes v; `previous` and `next` are the values written just before and after it in the same
+/// stream or list. A list after a number is written in brackets: `3 (a b)` would read back as the
+/// sized list 3(...). A number before `{ ... }` is written with its sign, `+3`: `3 { ... }` would
+/// read back as the uniform list 3{...} (the parser takes a size written as digits alone).
+void writeValueAfter(std::ostream& os, const Value& v, int level, const Value* previous, const Value* next)
 {
     const bool afterNumber = previous && previous->kind == Value::Kind::Number;
     const char open = afterNumber ? '[' : '(', close = afterNumber ? ']' : ')';
@@ -796,17 +847,19 @@ void writeValueAfter(std::ostream& os, const Value& v, int level, const Value* p
         os << '"';
         break;
     }
-    case Value::Kind::Number: os << v.text; break;
+    case Value::Kind::Number:
+        if (next && next->kind == Value::Kind::Dictionary && next->text.empty() && !v.text.empty() &&
+            std::isdigit(static_cast<unsigned char>(v.text.front())))
+            os << '+';
+        os << v.text;
+        break;
     case Value::Kind::List: {
         bool nested = std::any_of(v.items.begin(), v.items.end(), [](const Value& x) {
             return x.kind == Value::Kind::List || x.kind == Value::Kind::Dictionary;
         });
         if (!nested || v.items.size() <= 1) {
             os << open;
-            for (std::size_t i = 0; i < v.items.size(); ++i) {
-                if (i) os << ' ';
-                writeValueAfter(os, v.items[i], level, i ? &v.items[i - 1] : nullptr);
-            }
+            writeValues(os, v.items, level);
             os << close;
         } else {
             os << "\n";
@@ -814,7 +867,8 @@ void writeValueAfter(std::ostream& os, const Value& v, int level, const Value* p
             os << open << "\n";
             for (std::size_t i = 0; i < v.items.size(); ++i) {
                 indent(os, level + 1);
-                writeValueAfter(os, v.items[i], level + 1, i ? &v.items[i - 1] : nullptr);
+                writeValueAfter(os, v.items[i], level + 1, i ? &v.items[i - 1] : nullptr,
+                                i + 1 < v.items.size() ? &v.items[i + 1] : nullptr);
                 os << "\n";
             }
             indent(os, level);
@@ -852,10 +906,7 @@ void Dictionary::write(std::ostream& os, int level) const
         writeKey(os, e.key);
         std::size_t pad = e.key.size() < 15 ? 16 - e.key.size() : 1;
         os << std::string(pad, ' ');
-        for (std::size_t i = 0; i < e.values.size(); ++i) {
-            if (i) os << ' ';
-            writeValueAfter(os, e.values[i], level, i ? &e.values[i - 1] : nullptr);
-        }
+        writeValues(os, e.values, level);
         os << ";\n";
     }
 }

@@ -194,10 +194,7 @@ std::string formatValue(const Entry& entry)
         entry.dict->write(os, 1);
         os << "}";
     } else {
-        for (std::size_t i = 0; i < entry.values.size(); ++i) {
-            if (i) os << ' ';
-            writeValue(os, entry.values[i]);
-        }
+        writeValues(os, entry.values);
     }
     return os.str();
 }

@@ -74,8 +74,7 @@ public:
         if (d.found("set")) {
             for (const Entry& e : d.subDict("set").entries()) {
                 if (e.isDictionary()) throw InputError(e.where, "set: give entries (key value;), not sub-dictionaries");
-                std::string text;
-                for (const Value& v : e.values) text += (text.empty() ? "" : " ") + valueText(v);
+                const std::string text = valueText(e.values);
                 overrides.push_back({fieldDict, e.key, text});
                 overridden.set(e.key, Value::word(text));
             }

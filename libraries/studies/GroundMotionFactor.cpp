@@ -77,7 +77,7 @@ public:
                     if (suiteOnlyKey(e.key)) continue;
                     if (e.isDictionary()) throw InputError(e.where, "a synthetic group takes no sub-dictionary");
                     block << e.key;
-                    for (const Value& v : e.values) block << ' ' << valueText(v);
+                    block << ' ' << valueText(e.values);
                     block << "; ";
                 }
                 block << "seed " << *m.seed << "; }";

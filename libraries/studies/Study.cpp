@@ -59,7 +59,7 @@ std::vector<EntryEdit> readSettings(const Dictionary& d, const fs::path& baseCas
             throw InputError(s.entry(name).where, "settings/" + name + ": expected { file F; entry E; value V; }");
         const Dictionary& e = s.subDict(name);
         EntryEdit edit{e.get<std::string>("file"), e.get<std::string>("entry"), ""};
-        for (const Value& v : e.entry("value").values) edit.value += (edit.value.empty() ? "" : " ") + valueText(v);
+        edit.value = valueText(e.entry("value").values);
         if (!fs::is_regular_file(baseCase / edit.file))
             throw InputError(e.valueLocation("file"), "settings/" + name + ": the base case has no file " + edit.file);
         edits.push_back(edit);

@@ -44,4 +44,11 @@ std::string valueText(const Value& v)
     return os.str();
 }
 
+std::string valueText(const std::vector<Value>& values)
+{
+    std::ostringstream os;
+    writeValues(os, values);
+    return os.str();
+}
+
 } // namespace periSlide

@@ -73,5 +73,8 @@ std::string folderSafeName(const std::string& text);
 
 /// The text of one value as OpenFOAM syntax writes it ("0.3", "(0 -9.81 0)", "word").
 std::string valueText(const Value& v);
+/// The values of one entry (`key v1 v2 ...;`) in OpenFOAM syntax, written together so that they
+/// read back as the same values (core writeValues: a list after a number is not a sized list).
+std::string valueText(const std::vector<Value>& values);
 
 } // namespace periSlide

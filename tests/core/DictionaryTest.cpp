@@ -11,6 +11,8 @@
 
 #include <sstream>
 
+#include <sys/stat.h>
+
 using namespace periSlide;
 
 namespace {
@@ -348,4 +350,83 @@ TEST(Dictionary, AMissingSemicolonIsReportedWhereItIsMissing)
                        "undefined"),
               std::string::npos)
         << msg;
+}
+
+// A dictionary substituted into a list after a number, `(3 $sub)`, is the number and the
+// dictionary: written as `(3 { ... })` it read back as the uniform list 3{...} (N{value}: the
+// dictionary's first word taken as the value, then an error at its second), so that a study's
+// entry factor, which writes its levels with writeValue into each member's file, could not.
+TEST(Dictionary, NumberBeforeASubstitutedDictionaryReadsBackAsTwoValues)
+{
+    const Dictionary d = Dictionary::parse("sub { a 1; }\nx (3 $sub);\ny (-2.5 $sub 7);\n");
+    for (const char* key : {"x", "y"}) {
+        const Value& v = d.entry(key).values.at(0);
+        std::ostringstream os;
+        writeValue(os, v);
+        const Dictionary again = Dictionary::parse(std::string("x ") + os.str() + ";\n", "written");
+        const Value& w = again.entry("x").values.at(0);
+        ASSERT_EQ(w.items.size(), v.items.size()) << os.str();
+        EXPECT_DOUBLE_EQ(ValueConverter<double>::from(w.items[0], "item 0"), ValueConverter<double>::from(v.items[0], "item 0"))
+            << os.str();
+        ASSERT_EQ(w.items[1].kind, Value::Kind::Dictionary) << os.str();
+        EXPECT_EQ(w.items[1].dict->get<int>("a"), 1);
+    }
+    // The whole dictionary too, twice: the second writing is the first.
+    std::ostringstream first, second;
+    d.write(first);
+    Dictionary::parse(first.str(), "written").write(second);
+    EXPECT_EQ(first.str(), second.str());
+    // A size written as digits alone still makes the uniform and the sized list.
+    const Dictionary u = Dictionary::parse("u (2{ { a 1; } });\ns 2(4 5);\n");
+    EXPECT_EQ(u.entry("u").values.at(0).items.at(0).items.size(), 2u);
+    EXPECT_EQ(u.get<std::vector<int>>("s"), (std::vector<int>{4, 5}));
+}
+
+// The values of one entry written together, as a study writes an entry's `value 2 [a b];`: the
+// list after the number stays a second value (written apart, `2 (a b)` read back as one sized list).
+TEST(Dictionary, ValuesOfAnEntryWrittenTogetherReadBackAsTheSameValues)
+{
+    const Dictionary d = Dictionary::parse("v 2 [a b];\n");
+    std::ostringstream os;
+    writeValues(os, d.entry("v").values);
+    const Dictionary again = Dictionary::parse("v " + os.str() + ";\n");
+    ASSERT_EQ(again.entry("v").values.size(), 2u) << os.str();
+    EXPECT_EQ(again.entry("v").values[1].items.size(), 2u) << os.str();
+}
+
+// #include of what is not a file: a device would be read without end (/dev/zero filled the
+// memory), a FIFO waited for a writer for ever, a directory read as an empty file.
+TEST(DictionaryErrors, IncludeOfSomethingOtherThanAFileIsRefusedAtTheInclude)
+{
+    test::TemporaryDirectory dir;
+    std::filesystem::create_directory(dir.path() / "folder");
+    std::vector<std::pair<std::string, std::string>> targets{{(dir.path() / "folder").string(), "a directory"}};
+    for (const char* device : {"/dev/zero", "/dev/urandom", "/dev/null"})
+        if (std::filesystem::exists(device)) targets.push_back({device, "a device"});
+    const auto fifo = dir.path() / "fifo";
+    if (::mkfifo(fifo.c_str(), 0600) == 0) targets.push_back({fifo.string(), "a FIFO"});
+    ASSERT_GE(targets.size(), 2u);
+    for (const auto& [target, what] : targets) {
+        const auto f = dir.write("dict", "a 1;\n#include \"" + target + "\"\nb 2;\n");
+        const std::string msg = errorOf([&] { Dictionary::readFile(f); });
+        EXPECT_NE(msg.find("dict:2:"), std::string::npos) << target << ": " << msg;
+        EXPECT_NE(msg.find("it is " + what), std::string::npos) << target << ": " << msg;
+        EXPECT_NE(msg.find("not a regular file"), std::string::npos) << target << ": " << msg;
+    }
+    // A link to a file is the file.
+    std::filesystem::create_symlink(dir.write("real", "c 3;\n"), dir.path() / "link");
+    EXPECT_EQ(Dictionary::readFile(dir.write("dict", "#include \"link\"\n")).get<int>("c"), 3);
+}
+
+TEST(DictionaryErrors, IncludeOfAFileLargerThanTheCapIsRefused)
+{
+    test::TemporaryDirectory dir;
+    const auto big = dir.write("big", "");
+    std::filesystem::resize_file(big, (std::uintmax_t(64) << 20) + 1); // sparse: no 64 MiB written
+    const auto f = dir.write("dict", "\n#include \"big\"\n");
+    const std::string msg = errorOf([&] { Dictionary::readFile(f); });
+    EXPECT_NE(msg.find("dict:2:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("more than 64 MiB"), std::string::npos) << msg;
+    std::filesystem::resize_file(big, std::uintmax_t(64) << 20); // at the cap: read (64 MiB of NUL bytes, which do not parse)
+    EXPECT_EQ(errorOf([&] { Dictionary::readFile(f); }).find("more than 64 MiB"), std::string::npos);
 }
