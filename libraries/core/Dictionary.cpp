@@ -128,6 +128,20 @@ private:
                 throw InputError(t.where, "unexpected " + t.describe() + " in the entry '" + e.key + "'");
             appendItem(e.values);
         }
+        // A substituted dictionary: `outlet $inlet;` makes outlet a copy of the dictionary inlet,
+        // as in OpenFOAM. Among other values (`key a $inlet;`) it would have no spelling that reads
+        // back (`key a { ... };` is a ';' missing), so it is refused; in a list it is an item.
+        for (std::size_t i = 0; i < e.values.size(); ++i) {
+            const Value& v = e.values[i];
+            if (v.kind != Value::Kind::Dictionary) continue;
+            if (e.values.size() > 1)
+                throw InputError(v.where, "keyword '" + e.key + "': a substituted dictionary is the whole value of an entry "
+                                          "(`" + e.key + " $name;`) or an item of a list (`" + e.key + " (a $name);`), not one of " +
+                                          std::to_string(e.values.size()) + " values");
+            e.dict = std::move(e.values.front().dict);
+            e.dict->setName(dict.name() + "/" + e.key);
+            e.values.clear();
+        }
         dict.insert(std::move(e));
     }
 
@@ -807,6 +821,17 @@ bool needsQuotes(const std::string& w)
 
 namespace {
 void writeValueAfter(std::ostream& os, const Value& v, int level, const Value* previous, const Value* next);
+
+/// Between quotes, with '"' and '\\' escaped so that it reads back as the same text.
+void writeQuoted(std::ostream& os, const std::string& text)
+{
+    os << '"';
+    for (char c : text) {
+        if (c == '"' || c == '\\') os << '\\';
+        os << c;
+    }
+    os << '"';
+}
 }
 
 void writeValue(std::ostream& os, const Value& v, int level) { writeValueAfter(os, v, level, nullptr, nullptr); }
@@ -835,18 +860,12 @@ void writeValueAfter(std::ostream& os, const Value& v, int level, const Value* p
     const char open = afterNumber ? '[' : '(', close = afterNumber ? ']' : ')';
     switch (v.kind) {
     case Value::Kind::Word:
-        if (needsQuotes(v.text)) os << '"' << v.text << '"';
+        // Before `{ ... }` in a list a bare word would name the dictionary: `(a { ... })` reads
+        // back as the one dictionary a; quoted, it stays a word and a dictionary.
+        if (needsQuotes(v.text) || (next && next->kind == Value::Kind::Dictionary && next->text.empty())) writeQuoted(os, v.text);
         else os << v.text;
         break;
-    case Value::Kind::String: {
-        os << '"';
-        for (char c : v.text) {
-            if (c == '"' || c == '\\') os << '\\';
-            os << c;
-        }
-        os << '"';
-        break;
-    }
+    case Value::Kind::String: writeQuoted(os, v.text); break;
     case Value::Kind::Number:
         if (next && next->kind == Value::Kind::Dictionary && next->text.empty() && !v.text.empty() &&
             std::isdigit(static_cast<unsigned char>(v.text.front())))

@@ -376,6 +376,20 @@ TEST(Dictionary, NumberBeforeASubstitutedDictionaryReadsBackAsTwoValues)
     d.write(first);
     Dictionary::parse(first.str(), "written").write(second);
     EXPECT_EQ(first.str(), second.str());
+    // A word before it, `(a $sub)`, is a word and a dictionary (written bare, `a { ... }` named the
+    // dictionary a); `x $sub;` is the dictionary x, as in OpenFOAM; among other values it is refused.
+    const Dictionary w = Dictionary::parse("sub { a 1; }\nx (on $sub);\ny $sub;\n");
+    std::ostringstream ws;
+    w.write(ws);
+    const Dictionary wAgain = Dictionary::parse(ws.str(), "written");
+    ASSERT_EQ(wAgain.entry("x").values.at(0).items.size(), 2u) << ws.str();
+    EXPECT_EQ(wAgain.entry("x").values[0].items[0].text, "on");
+    EXPECT_EQ(wAgain.entry("x").values[0].items[1].dict->get<int>("a"), 1);
+    EXPECT_EQ(w.subDict("y").get<int>("a"), 1);
+    EXPECT_EQ(wAgain.subDict("y").get<int>("a"), 1);
+    const std::string msg = errorOf([] { Dictionary::parse("sub { a 1; }\nz\n 3 $sub;\n", "dict"); });
+    EXPECT_NE(msg.find("dict:3:4"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("not one of 2 values"), std::string::npos) << msg;
     // A size written as digits alone still makes the uniform and the sized list.
     const Dictionary u = Dictionary::parse("u (2{ { a 1; } });\ns 2(4 5);\n");
     EXPECT_EQ(u.entry("u").values.at(0).items.at(0).items.size(), 2u);

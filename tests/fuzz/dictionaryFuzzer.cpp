@@ -68,12 +68,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         lookUpEverything(d, 0);
         std::ostringstream os;
         d.write(os);
-        // What the writer wrote must read back.
+        // What the writer wrote must read back, and to the same values: written again, it is the
+        // same text (a value that read back as another, e.g. `(3 { ... })` as the uniform list
+        // 3{...}, would not be).
+        std::ostringstream again;
         try {
-            Dictionary again = Dictionary::parse(os.str(), file);
-            (void)again;
+            Dictionary::parse(os.str(), file).write(again);
         } catch (const Error& e) {
             std::fprintf(stderr, "written dictionary does not read back: %s\n---\n%s\n---\n", e.what(), os.str().c_str());
+            std::abort();
+        }
+        if (again.str() != os.str()) {
+            std::fprintf(stderr, "written dictionary reads back as another:\n---\n%s\n---\n%s\n---\n", os.str().c_str(),
+                         again.str().c_str());
             std::abort();
         }
         (void)d.clone();
