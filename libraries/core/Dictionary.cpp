@@ -1,4 +1,5 @@
 #include "core/Dictionary.hpp"
+#include "core/DictionaryEditor.hpp" // writeValues
 
 #include <algorithm>
 #include <charconv>

@@ -193,10 +193,6 @@ private:
 
 /// Write one value in OpenFOAM syntax.
 void writeValue(std::ostream& os, const Value& v, int indentLevel = 0);
-/// Write the values of one entry (`key v1 v2 ...;`), separated by spaces, so that they read back
-/// as the same values: a list or `{ ... }` after a number must not read back as the sized list
-/// N(...) or the uniform list N{...}, as it would if each were written on its own.
-void writeValues(std::ostream& os, const std::vector<Value>& values, int indentLevel = 0);
 /// The shortest text that reads back to exactly the same double.
 std::string formatNumber(double x);
 /// Levenshtein distance, for "did you mean" suggestions.

@@ -26,6 +26,13 @@ std::vector<std::string> splitKeyPath(const std::string& keyPath);
 /// that are there and a "did you mean") and for a path through an entry that is not a sub-dictionary.
 const Entry& entryAtPath(const Dictionary& dict, const std::string& keyPath);
 
+/// Write the values of one entry (`key v1 v2 ...;`), separated by spaces, so that they read back
+/// as the same values: a list or `{ ... }` after a number must not read back as the sized list
+/// N(...) or the uniform list N{...}, as it would if each were written on its own (writeValue).
+/// (Defined with the writer in Dictionary.cpp; declared here, with the other writers of parts of a
+/// dictionary, so that core/Dictionary.hpp, which every file includes, stays as it is.)
+void writeValues(std::ostream& os, const std::vector<Value>& values, int indentLevel = 0);
+
 /// An entry's value in OpenFOAM syntax as Dictionary::write spells it (a sub-dictionary as `{ ... }`).
 std::string formatValue(const Entry& entry);
 /// The whole entry, `key value;` or `key { ... }`, as Dictionary::write spells it.

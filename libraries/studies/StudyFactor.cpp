@@ -1,5 +1,7 @@
 #include "studies/StudyFactor.hpp"
 
+#include "core/DictionaryEditor.hpp" // writeValues
+
 #include <cctype>
 #include <charconv>
 #include <sstream>

@@ -3,6 +3,7 @@
 
 #include "ErrorOf.hpp"
 #include "core/Dictionary.hpp"
+#include "core/DictionaryEditor.hpp"
 #include "core/FoamFile.hpp"
 
 #include "TemporaryDirectory.hpp"
