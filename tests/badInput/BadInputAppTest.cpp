@@ -171,6 +171,18 @@ TEST(BadInput, LimitEquilibriumSoilOutOfRange)
     }
 }
 
+// An #include of a device, a FIFO or a directory: /dev/zero was read until the memory ran out.
+TEST(BadInput, IncludeOfSomethingOtherThanAFileIsRefusedAtTheInclude)
+{
+    for (const std::string target : {"/dev/zero", "/dev/urandom", "../constant"}) {
+        if (target[0] == '/' && !fs::exists(target)) continue;
+        BadInputCase c;
+        const int line = c.replaceLine("system/controlDict", "deltaT", "#include \"" + target + "\"");
+        SCOPED_TRACE("#include " + target);
+        expectRefused(c, "pdFoam", "", {at("system/controlDict", line), "not a regular file"});
+    }
+}
+
 // ---- fields read from files ----------------------------------------------------------------------
 
 TEST(BadInput, NonFinitePositionIsRefusedByEveryReader)

@@ -11,6 +11,7 @@
 #include "studies/MemberRun.hpp"
 #include "studies/RecordChecksum.hpp"
 #include "studies/Study.hpp"
+#include "studies/StudyFactor.hpp"
 #include "studies/StudyRunner.hpp"
 
 #include <gtest/gtest.h>
@@ -110,6 +111,37 @@ TEST(StudyFactor, AnEntryFactorMaySetAKeyInASubDictionaryTheSettingsCreate)
     EXPECT_THROW(d.make("Gc { type entry; file \"system/controlDict\"; entry bondFailure/energyReleaseRate; values (10); }",
                         "settings { other { file \"system/controlDict\"; entry bondFailures/type; value x; } }\n"),
                  InputError);
+}
+
+// A level with a substituted dictionary after a number, written into a member as an entry factor
+// does (valueText, then setDictionaryEntry): `(3 $sub)` went out as `(3 { a 1; })`, the start of
+// the uniform list 3{...}, which the member's file could not take.
+TEST(StudyFactor, ALevelWithASubstitutedDictionaryIsWrittenIntoTheMemberAsItReads)
+{
+    test::TemporaryDirectory dir;
+    const auto file = dir.write("controlDict", "endTime 38; // s\n");
+    const Dictionary factor = Dictionary::parse("sub { a 1; }\nvalues ((3 $sub));\n");
+    setDictionaryEntry(file, "endTime", valueText(factor.entry("values").values.at(0).items.at(0)));
+    const Dictionary control = Dictionary::readFile(file);
+    const Value& level = control.entry("endTime").values.at(0);
+    ASSERT_EQ(level.items.size(), 2u) << readFileToString(file);
+    EXPECT_EQ(ValueConverter<double>::from(level.items[0], "level"), 3.0);
+    ASSERT_EQ(level.items[1].kind, Value::Kind::Dictionary);
+    EXPECT_EQ(level.items[1].dict->get<int>("a"), 1);
+}
+
+// A setting of two values, a number then a list, in the member as two values: written one by one
+// they went out as `2 (a b)`, which reads as the one sized list 2(a b).
+TEST(StudyFactor, ASettingOfANumberThenAListIsTwoValuesInTheMember)
+{
+    Base b;
+    const std::string settings = "settings { pair { file \"system/setCohesionFieldDict\"; entry CoV; value 2 [a b]; } }\n";
+    const StudyManifest m = b.make("T { type entry; file \"system/controlDict\"; entry endTime; values (1); }", settings);
+    ASSERT_EQ(m.members.size(), 1u);
+    const Dictionary d = readDictionaryFile(memberPath(b.study, m.members[0].name) / "system/setCohesionFieldDict");
+    ASSERT_EQ(d.entry("CoV").values.size(), 2u) << b.member(m.members[0].name, "system/setCohesionFieldDict");
+    EXPECT_EQ(d.entry("CoV").values[0].text, "2");
+    EXPECT_EQ(d.entry("CoV").values[1].items.size(), 2u);
 }
 
 TEST(StudyFactor, ChooseTakesTheRealisationsWhoseRunoutLiesNearestTheMeanOfAnEarlierStudy)
