@@ -1,5 +1,7 @@
 #include "studies/StudyFactor.hpp"
 
+#include "core/DictionaryEditor.hpp" // writeValues
+
 #include <cctype>
 #include <charconv>
 #include <sstream>
@@ -41,6 +43,13 @@ std::string valueText(const Value& v)
 {
     std::ostringstream os;
     writeValue(os, v);
+    return os.str();
+}
+
+std::string valueText(const std::vector<Value>& values)
+{
+    std::ostringstream os;
+    writeValues(os, values);
     return os.str();
 }
 
