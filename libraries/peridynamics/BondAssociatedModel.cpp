@@ -100,15 +100,28 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
 
     inverseVolume_.resize(n);
     for (std::size_t A = 0; A < n; ++A) inverseVolume_[A] = 1.0 / volume_[A];
-    Kinv_.resize(nb);
-    m_.resize(nb);
-    alpha_.resize(nb);
+    // The reference data of the bonds in the same sharing as the blocks (a sharer's family has
+    // the owner's size and order): the owners' slots one after the other.
+    shapeOffset_.assign(n, 0);
+    privateShape_.assign(n, 0);
+    std::int64_t shapeTotal = 0;
+    for (std::size_t A = 0; A < n; ++A) {
+        if (blockOwner_[A] != A) {
+            shapeOffset_[A] = shapeOffset_[blockOwner_[A]];
+            continue;
+        }
+        shapeOffset_[A] = shapeTotal;
+        shapeTotal += families_.familySize(A);
+    }
+    Kinv_.resize(shapeTotal);
+    m_.resize(shapeTotal);
+    alpha_.resize(shapeTotal);
     t_.assign(nb, Vec::Zero());
     intactRef_.assign(nb, 1);
     privateBlock_.assign(n, 0);
     invertedFlag_.assign(n, 0);
     std::int64_t singular = -1;
-    // Shape tensors once per distinct neighbourhood; sharers copy them bond by bond.
+    // Shape tensors once per distinct neighbourhood.
 #pragma omp parallel for schedule(dynamic, 16)
     for (std::int64_t A = 0; A < static_cast<std::int64_t>(n); ++A) {
         if (blockOwner_[A] != static_cast<std::size_t>(A)) continue;
@@ -117,17 +130,6 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
         } catch (const Error&) {
 #pragma omp critical
             singular = std::max(singular, A);
-        }
-    }
-#pragma omp parallel for schedule(static)
-    for (std::int64_t A = 0; A < static_cast<std::int64_t>(n); ++A) {
-        const std::size_t owner = blockOwner_[A];
-        if (owner == static_cast<std::size_t>(A)) continue;
-        const std::int64_t o = families_.offsets[A], oo = families_.offsets[owner];
-        for (int k = 0; k < families_.familySize(A); ++k) {
-            Kinv_[o + k] = Kinv_[oo + k];
-            m_[o + k] = m_[oo + k];
-            alpha_[o + k] = alpha_[oo + k];
         }
     }
     if (singular >= 0) {
@@ -159,6 +161,15 @@ template <int Dim> void BondAssociatedModel<Dim>::updateReference(std::size_t A,
 {
     // The caller stores A's F_xi with the new reference (recomputeForceStates) before the next
     // stress update: the change of F_xi from the old reference to the new is not a strain increment.
+    if (!privateShape_[A]) {
+        // (Its slot may be shared by other particles, which keep it; this one, once, gets its own.)
+        privateShape_[A] = 1;
+        const int size = families_.familySize(A);
+        shapeOffset_[A] = static_cast<std::int64_t>(Kinv_.size());
+        Kinv_.resize(Kinv_.size() + size);
+        m_.resize(m_.size() + size);
+        alpha_.resize(alpha_.size() + size);
+    }
     computeShapeTensors(A, intact);
     if (!precomputed_) return;
     // A particle with no intact bond is skipped by the kernel: it needs no block of its own.
@@ -201,7 +212,7 @@ template <int Dim> bool BondAssociatedModel<Dim>::rebuildReference(std::size_t A
 template <int Dim>
 void BondAssociatedModel<Dim>::computeShapeTensors(std::size_t A, const std::vector<std::uint8_t>& intact)
 {
-    const std::int64_t o = families_.offsets[A];
+    const std::int64_t o = families_.offsets[A], s = shapeOffset_[A];
     const int n = families_.familySize(A);
     std::vector<Vec> xi(n), u(n);
     std::vector<double> L(n), V(n);
@@ -229,11 +240,11 @@ void BondAssociatedModel<Dim>::computeShapeTensors(std::size_t A, const std::vec
         const double scale = K.trace() / Dim;
         if (!(scale > 0) || std::abs(K.determinant()) < 1e-10 * std::pow(scale, Dim)) {
             if (intact[o + k]) throw Error("singular K_xi");
-            Kinv_[o + k].setZero();
+            Kinv_[s + k].setZero();
             continue;
         }
-        Kinv_[o + k] = K.inverse();
-        S += influence_[o + k] * V[k] * (Kinv_[o + k] * xi[k]) * xi[k].transpose();
+        Kinv_[s + k] = K.inverse();
+        S += influence_[o + k] * V[k] * (Kinv_[s + k] * xi[k]) * xi[k].transpose();
     }
     using N = PeridynamicProperties::Normalisation;
     Mat Sinv = Mat::Identity();
@@ -242,11 +253,11 @@ void BondAssociatedModel<Dim>::computeShapeTensors(std::size_t A, const std::vec
         Sinv = S.inverse();
     }
     for (int k = 0; k < n; ++k) {
-        Vec m = influence_[o + k] * (Kinv_[o + k] * xi[k]);
+        Vec m = influence_[o + k] * (Kinv_[s + k] * xi[k]);
         if (properties_.normalisation == N::consistent) m = Sinv * m;
         if (properties_.normalisation == N::horizonVolumeRatio) m *= volumeRatio[k];
-        m_[o + k] = intact[o + k] ? m : Vec::Zero();
-        alpha_[o + k] = Vh > 0 ? V[k] / Vh : 0.0;
+        m_[s + k] = intact[o + k] ? m : Vec::Zero();
+        alpha_[s + k] = Vh > 0 ? V[k] / Vh : 0.0;
     }
 }
 
@@ -258,7 +269,7 @@ template <int Dim> void BondAssociatedModel<Dim>::buildPairBlock(std::size_t A, 
     // K_k^-1 (i, j) at kinv[(i * Dim + j) * nPad + k], xi_k at xi[d * nPad + k] and the energy
     // share alpha_k at alpha[k]. A broken neighbour k2 has zero weight (its volume is out of K_xi and
     // N_xi alike), a broken bond k zero share.
-    const std::int64_t o = families_.offsets[A];
+    const std::int64_t o = families_.offsets[A], s = shapeOffset_[A];
     const int n = families_.familySize(A);
     const int nPad = padded(n);
     std::fill(block, block + blockSize(n), 0.0);
@@ -270,9 +281,9 @@ template <int Dim> void BondAssociatedModel<Dim>::buildPairBlock(std::size_t A, 
     for (int k = 0; k < n; ++k) {
         const Vec xi = X_[families_.neighbours[o + k]] - X_[A];
         for (int d = 0; d < Dim; ++d) xiRows[d * nPad + k] = xi[d];
-        alphaRow[k] = alpha_[o + k];
+        alphaRow[k] = alpha_[s + k];
         for (int i = 0; i < Dim; ++i)
-            for (int j = 0; j < Dim; ++j) kinv[(i * Dim + j) * nPad + k] = Kinv_[o + k](i, j);
+            for (int j = 0; j < Dim; ++j) kinv[(i * Dim + j) * nPad + k] = Kinv_[s + k](i, j);
     }
     for (int k2 = 0; k2 < n; ++k2) {
         const Vec xi2 = X_[families_.neighbours[o + k2]] - X_[A];
@@ -465,7 +476,7 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
             for (int i = 0; i < Dim; ++i)
                 for (int j = 0; j < Dim; ++j) ap[(i * Dim + j) * fs + k] = P(i, j);
         } else {
-            t_[b] = P * m_[b]; // eq. 10
+            t_[b] = P * m_[shapeOffset_[A] + k]; // eq. 10
         }
     }
     if (variational) forceStatesFromStress(A, block, ap, fs);
@@ -672,7 +683,9 @@ template <int Dim> std::vector<ModelArray> BondAssociatedModel<Dim>::arrays() co
 {
     auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
     auto out = Base::referenceArrays();
-    const std::vector<ModelArray> own{{"K_xi^-1", bytes(Kinv_)},
+    const std::vector<ModelArray> own{{"reference-data offsets", bytes(shapeOffset_)},
+                                      {"private reference-data flags", bytes(privateShape_)},
+                                      {"K_xi^-1", bytes(Kinv_)},
                                       {"force-state vectors m", bytes(m_)},
                                       {"energy shares alpha", bytes(alpha_)},
                                       {"inverse volumes", bytes(inverseVolume_)},

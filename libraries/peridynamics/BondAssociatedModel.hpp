@@ -6,8 +6,8 @@
 // reference/ReferenceBondAssociatedModel (`implementation reference`), against which the tests
 // check this one (doc/implementation.md says where each equation lives).
 //
-// Reference configuration (computed once, contiguous, per particle A with n bonds):
-//   K_xi^-1 per bond, eq. 15 with the biased weights omega_xi(xi, xi') of eq. 12;
+// Reference configuration (computed once, contiguous, per distinct neighbourhood of n bonds):
+//   K_xi^-1 of each bond, eq. 15 with the biased weights omega_xi(xi, xi') of eq. 12;
 //   the "pair block" of the weights W(xi, xi') = omega_xi(xi, xi') V' (n x n doubles, stored in
 //   both orders), K_xi^-1, xi and the energy share alpha_xi of the bonds, so that
 //   N_xi = sum_xi' W(xi, xi') Y<xi'> (x) xi' (eq. 14) is one stream of fused multiply-adds over the
@@ -94,7 +94,10 @@ public:
     std::vector<SymmTensor> averageStress(const BondState<Dim>& state) const override;
 
     /// The share alpha_xi = V_xi / sum V of a bond in its particle's stored energy.
-    double energyShare(std::size_t bond) const override { return alpha_[bond]; }
+    double energyShare(std::size_t A, std::size_t bond) const override
+    {
+        return alpha_[shapeOffset_[A] + static_cast<std::int64_t>(bond) - families_.offsets[A]];
+    }
 
     /// Recompute K_xi^-1, the pair block and m of particle A from the intact flags (bond failure);
     /// throws when the K_xi of an intact bond is singular.
@@ -155,9 +158,14 @@ private:
     AffinityScheduler chunkScheduler_;
     std::size_t chunkStride_ = 0; // bonds of the largest chunk of particles, plus room for a whole last batch
 
-    std::vector<Mat> Kinv_;               // per bond
-    std::vector<Vec> m_;                  // force-state vector per bond (eq. 10 form)
-    std::vector<double> alpha_;           // energy share of each bond, V_B / sum V (variational form)
+    // The reference data of the bonds, once per distinct neighbourhood as the pair blocks (and
+    // also when those are built on the fly): bond k of particle A at shapeOffset_[A] + k. A particle
+    // whose bonds change gets a slot of its own (privateShape_), so that its sharers keep theirs.
+    std::vector<std::int64_t> shapeOffset_; // per particle
+    std::vector<std::uint8_t> privateShape_; // per particle
+    std::vector<Mat> Kinv_;               // K_xi^-1
+    std::vector<Vec> m_;                  // force-state vector (eq. 10 form)
+    std::vector<double> alpha_;           // energy share V_B / sum V (variational form)
     std::vector<double> inverseVolume_;   // 1 / V_A per particle (the force gather multiplies)
     std::vector<std::uint8_t> intactRef_; // the flags the reference data were built with
     std::vector<std::int64_t> pairOffset_;  // per particle: start of its (possibly shared) block

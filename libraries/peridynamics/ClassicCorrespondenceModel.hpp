@@ -44,7 +44,7 @@ public:
     void forcesFromStress(const std::vector<Vec>& x, BondState<Dim>& state, std::vector<Vec>& f) override;
 
     std::vector<SymmTensor> averageStress(const BondState<Dim>& state) const override;
-    double energyShare(std::size_t bond) const override { return share_[bond]; }
+    double energyShare(std::size_t, std::size_t bond) const override { return share_[bond]; }
     std::string storageSummary() const override;
 
     /// F_A of every particle at x (eq. 5-6).

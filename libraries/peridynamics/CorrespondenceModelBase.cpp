@@ -19,6 +19,12 @@ CorrespondenceModelBase<Dim>::CorrespondenceModelBase(const ParticleCloud& cloud
 template <int Dim> BondState<Dim> CorrespondenceModelBase<Dim>::initialState() const
 {
     BondState<Dim> s;
+    resetState(s);
+    return s;
+}
+
+template <int Dim> void CorrespondenceModelBase<Dim>::resetState(BondState<Dim>& s) const
+{
     const std::size_t nb = nBonds();
     s.nInternal = material_.nInternalVariables();
     s.nBonds = nb;
@@ -31,7 +37,6 @@ template <int Dim> BondState<Dim> CorrespondenceModelBase<Dim>::initialState() c
     s.F.assign(Dim * Dim * s.stride, 0.0);
     for (std::size_t b = 0; b < s.stride; ++b) s.setDeformationGradient(b, Mat::Identity());
     s.intact.assign(nb, 1);
-    return s;
 }
 
 template <int Dim> std::vector<double> CorrespondenceModelBase<Dim>::damage(const BondState<Dim>& state) const

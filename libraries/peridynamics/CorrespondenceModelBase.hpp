@@ -28,6 +28,7 @@ public:
 
     /// Zero stress, the material's initial internal variables, F = I, all bonds intact.
     BondState<Dim> initialState() const final;
+    void resetState(BondState<Dim>& state) const final;
     /// 1 - intact / initial bonds per particle.
     std::vector<double> damage(const BondState<Dim>& state) const final;
 

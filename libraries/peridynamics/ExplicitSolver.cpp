@@ -144,12 +144,13 @@ template <int Dim> double ExplicitSolver<Dim>::stableTimeStep(int iterations)
         }
     const double eps = 1e-9 * dx_;
     double lambda = 0;
+    BondState<Dim> bonds; // one state for all iterations, reset each time (no allocation)
     for (int it = 0; it < iterations; ++it) {
         double norm = 0;
         for (const auto& ui : u) norm += ui.squaredNorm();
         norm = std::sqrt(norm);
         for (std::size_t i = 0; i < n; ++i) x[i] = model_.referencePositions()[i] + (eps / norm) * u[i];
-        auto bonds = model_.initialState();
+        model_.resetState(bonds);
         model_.computeForces(x, bonds, f);
         double fnorm = 0;
         for (std::size_t i = 0; i < n; ++i) {
@@ -249,7 +250,7 @@ template <int Dim> double ExplicitSolver<Dim>::elasticEnergy() const
         double w = 0;
         for (std::int64_t b = fam.offsets[A]; b < fam.offsets[A + 1]; ++b) {
             if (!state_.bonds.intact[b]) continue;
-            w += model_.energyShare(b) * material_->elasticEnergyDensity(state_.bonds.stressTensor(b));
+            w += model_.energyShare(A, b) * material_->elasticEnergyDensity(state_.bonds.stressTensor(b));
         }
         e += model_.volumes()[A] * w;
     }

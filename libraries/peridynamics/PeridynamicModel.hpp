@@ -53,6 +53,8 @@ public:
 
     /// A fresh state: zero stress, initial internal variables, F = I, all bonds intact.
     virtual BondState<Dim> initialState() const = 0;
+    /// The same values in a state of this model, without allocating (its rows keep their size).
+    virtual void resetState(BondState<Dim>& state) const = 0;
     /// One step: new deformation gradients from x, stress update from state.F (eq. 37-46), force
     /// states, and the internal force density f (N/m^3) of every particle.
     virtual void computeForces(const std::vector<Vec>& x, BondState<Dim>& state, std::vector<Vec>& f) = 0;
@@ -72,8 +74,8 @@ public:
     /// Per-particle Cauchy stress and damage 1 - intact/initial bonds.
     virtual std::vector<SymmTensor> averageStress(const BondState<Dim>& state) const = 0;
     virtual std::vector<double> damage(const BondState<Dim>& state) const = 0;
-    /// The share of a bond's stress in its particle's stored energy (sums to 1 over a family).
-    virtual double energyShare(std::size_t bond) const = 0;
+    /// The share of bond `bond` (one of particle A's) in A's stored energy (sums to 1 over a family).
+    virtual double energyShare(std::size_t A, std::size_t bond) const = 0;
 
     /// Integrate the bonds' stresses with `model` instead of the material (nullptr: the material
     /// again), e.g. its elastic part in an elasticOnly geostatic stage. The bonds keep the

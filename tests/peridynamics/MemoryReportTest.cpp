@@ -1,6 +1,6 @@
 // The memory report of the bond-associated model (arrays(), printed by pdBenchmark): every array it
-// names holds the bytes a count from the cloud gives (particles, bonds, and the pair blocks of
-// the distinct neighbourhoods, counted here from the lattice's geometry), and nothing it holds is
+// names holds the bytes a count from the cloud gives (particles, bonds, and the pair blocks and
+// reference data of the distinct neighbourhoods, counted here from the lattice's geometry), and nothing it holds is
 // left out of the total (the bytes per bond that pdBenchmark prints).
 
 #include "Lattice.hpp"
@@ -47,10 +47,11 @@ template <int Dim> void expectArraysCounted(const std::array<int, 3>& counts)
     // rows), xi (Dim rows) and alpha (one row), each row of n padded to whole vectors of 8 doubles.
     std::map<std::vector<int>, std::size_t> distinct;
     for (std::size_t A = 0; A < n; ++A) distinct.emplace(signature<Dim>(cloud, A, counts), A);
-    std::size_t blockDoubles = 0;
+    std::size_t blockDoubles = 0, distinctBonds = 0;
     for (const auto& [s, A] : distinct) {
         const std::size_t m = static_cast<std::size_t>(fam.familySize(A)), padded = (m + 7) / 8 * 8;
         blockDoubles += (2 * m + Dim * Dim + Dim + 1) * padded;
+        distinctBonds += m;
     }
     EXPECT_EQ(model.nUniqueBlocks(), Dim == 3 ? 343u : 49u); // 7 per axis: 3 near each face and the interior
     EXPECT_EQ(distinct.size(), model.nUniqueBlocks());
@@ -60,8 +61,11 @@ template <int Dim> void expectArraysCounted(const std::array<int, 3>& counts)
         {"reference positions", n * v},  {"volumes", n * d},
         {"family offsets", (n + 1) * 8}, {"family neighbours", nb * 4},
         {"reverse bonds", nb * 8},       {"bond volumes", nb * d},
-        {"influence", nb * d},           {"K_xi^-1", nb * Dim * v},
-        {"force-state vectors m", nb * v}, {"energy shares alpha", nb * d},
+        {"influence", nb * d},
+        // K_xi^-1, m and alpha once per distinct neighbourhood, as the pair blocks
+        {"K_xi^-1", distinctBonds * Dim * v}, {"force-state vectors m", distinctBonds * v},
+        {"energy shares alpha", distinctBonds * d},
+        {"reference-data offsets", n * 8}, {"private reference-data flags", n},
         {"inverse volumes", n * d},      {"reference intact flags", nb},
         {"pair-block offsets", n * 8},   {"pair-block owners", n * 8},
         {"pair blocks", blockDoubles * d}, {"private-block flags", n},

@@ -83,9 +83,14 @@ struct Differences {
 
 // The fast model against the reference over ten steps of the motion; the reference's m1 offset by
 // m1Offset (zero: the same model).
+// Which bonds are broken before the motion: every 7th and its reverse, or every second bond of the
+// first particle with a whole family and their reverses (the interior's shared reference data belong
+// to it: the others that share them must keep them).
+enum class Broken { every7th, oneSharedOwner };
+
 template <int Dim>
 Differences compareWithReference(PeridynamicProperties::ForceState forceState, double m1Offset = 0,
-                                 std::unique_ptr<ConstitutiveModel> soil = weakSoil())
+                                 std::unique_ptr<ConstitutiveModel> soil = weakSoil(), Broken broken = Broken::every7th)
 {
     using Vec = Eigen::Matrix<double, Dim, 1>;
     const auto cloud = lattice<Dim>();
@@ -98,13 +103,26 @@ Differences compareWithReference(PeridynamicProperties::ForceState forceState, d
     ReferenceBondAssociatedModel<Dim> reference(cloud, pr, *soil);
     auto sf = fast.initialState(), sr = reference.initialState();
     // Every 7th bond and its reverse broken, so that the fast kernel's batches mix broken and
-    // intact lanes; both references rebuilt without them.
+    // intact lanes (or one particle's, above); the particles that lost bonds rebuilt without them.
     const auto& fam = fast.families();
-    for (std::size_t b = 0; b < sf.nBonds; b += 7) sf.intact[b] = sf.intact[fam.reverse[b]] = 0;
+    if (broken == Broken::every7th) {
+        for (std::size_t b = 0; b < sf.nBonds; b += 7) sf.intact[b] = sf.intact[fam.reverse[b]] = 0;
+    } else {
+        std::size_t A = 0;
+        while (fam.familySize(A) < fam.maxFamilySize()) ++A;
+        for (std::int64_t b = fam.offsets[A]; b < fam.offsets[A + 1]; b += 2) sf.intact[b] = sf.intact[fam.reverse[b]] = 0;
+    }
     sr.intact = sf.intact;
+    std::size_t rebuilt = 0;
     for (std::size_t A = 0; A < cloud.size(); ++A) {
+        if (std::all_of(sf.intact.begin() + fam.offsets[A], sf.intact.begin() + fam.offsets[A + 1], [](auto f) { return f != 0; }))
+            continue;
+        ++rebuilt;
         EXPECT_TRUE(fast.rebuildReference(A, sf.intact));
         EXPECT_TRUE(reference.rebuildReference(A, sr.intact));
+    }
+    if (broken == Broken::oneSharedOwner) {
+        EXPECT_LT(rebuilt, cloud.size() / 2); // most keep the shared data
     }
     std::uint64_t seed = 7;
     double worstStress = 0, worstF = 0, worstForce = 0, worstQ = 0, stressScale = 0, forceScale = 0;
@@ -167,6 +185,14 @@ TEST(ReferenceImplementation, FastKernelAgreesIn2DVariational) { expectRoundOff(
 TEST(ReferenceImplementation, FastKernelAgreesIn2DBondStress) { expectRoundOff(compareWithReference<2>(FS::bondStress)); }
 TEST(ReferenceImplementation, FastKernelAgreesIn3DVariational) { expectRoundOff(compareWithReference<3>(FS::variational)); }
 TEST(ReferenceImplementation, FastKernelAgreesIn3DBondStress) { expectRoundOff(compareWithReference<3>(FS::bondStress)); }
+
+TEST(ReferenceImplementation, ParticlesSharingReferenceDataKeepThemWhenTheirOwnerLosesBonds)
+{
+    for (const FS fs : {FS::variational, FS::bondStress}) {
+        expectRoundOff(compareWithReference<2>(fs, 0, weakSoil(), Broken::oneSharedOwner));
+        expectRoundOff(compareWithReference<3>(fs, 0, weakSoil(), Broken::oneSharedOwner));
+    }
+}
 
 TEST(ReferenceImplementation, MaterialWithOnlyAScalarUpdateRunsInTheFastKernel)
 {

@@ -46,7 +46,7 @@ public:
     void forcesFromStress(const std::vector<Vec>& x, BondState<Dim>& state, std::vector<Vec>& f) override;
 
     std::vector<SymmTensor> averageStress(const BondState<Dim>& state) const override;
-    double energyShare(std::size_t bond) const override { return alpha_[bond]; }
+    double energyShare(std::size_t, std::size_t bond) const override { return alpha_[bond]; }
 
     bool supportsFailure() const override { return true; }
     void throwIfInverted() const override;
