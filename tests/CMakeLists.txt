@@ -22,6 +22,18 @@ set(PERISLIDE_SLURM_ENV "${PERISLIDE_SLURM_DIR}/slurm.env")
 # (PERISLIDE_DICTIONARY_KEYS, core/Dictionary), for tests/dictionaryKeys.
 set(PERISLIDE_KEY_LOG_DIR "${PROJECT_BINARY_DIR}/tests/dictionaryKeys/logs")
 
+# The time limits of the tests are scaled by PERISLIDE_TEST_TIMEOUT_FACTOR: the sanitizer build
+# (bin/tools/sanitizerTests) runs the time loops 3 to 40 times slower. periSlide_timeout(var N)
+# sets var to N seconds times the factor.
+set(PERISLIDE_TEST_TIMEOUT_FACTOR 1 CACHE STRING "Multiplies the time limit of every test (a whole number)")
+if(NOT PERISLIDE_TEST_TIMEOUT_FACTOR MATCHES "^[1-9][0-9]*$")
+  message(FATAL_ERROR "PERISLIDE_TEST_TIMEOUT_FACTOR is '${PERISLIDE_TEST_TIMEOUT_FACTOR}': a whole number of 1 or more")
+endif()
+function(periSlide_timeout var seconds)
+  math(EXPR scaled "${seconds} * ${PERISLIDE_TEST_TIMEOUT_FACTOR}")
+  set(${var} ${scaled} PARENT_SCOPE)
+endfunction()
+
 # One executable per folder tests/<name>/ (all its *.cpp), linking the libraries it names.
 function(periSlide_add_test_suite name)
   cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})

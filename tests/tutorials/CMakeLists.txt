@@ -1,5 +1,6 @@
 # Case-level tests: every tutorial runs its Allrun in a copy under the build tree, with the
 # applications of this build on PATH; and applications fail cleanly on bad input.
+periSlide_timeout(timeout900 900)
 set(runner ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh)
 # TUTORIAL[:END_TIME]: a tutorial whose full run takes minutes is cut at END_TIME seconds of
 # simulated time (every stage and every utility of its Allrun still runs).
@@ -14,7 +15,7 @@ foreach(entry landslide/seismicSlope:4 landslide/slope3D:3.5 validation/gravityS
   string(REPLACE "/" "_" testName ${tutorial})
   add_test(NAME tutorial_${testName}
            COMMAND ${runner} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${tutorial} ${CMAKE_CURRENT_BINARY_DIR}/runs ${endTime})
-  set_tests_properties(tutorial_${testName} PROPERTIES TIMEOUT 900 LABELS tutorial)
+  set_tests_properties(tutorial_${testName} PROPERTIES TIMEOUT ${timeout900} LABELS tutorial)
 endforeach()
 
 # The study tutorials (tutorials/studies/*, and validation/newmarkSlope, a study of its own slope) with
@@ -35,13 +36,13 @@ foreach(entry studies/monteCarloCohesion:1.2:2:4 studies/groundMotionTypes:1.2:2
   add_test(NAME tutorial_${testName}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudyTutorial.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${tutorial}
                    ${CMAKE_CURRENT_BINARY_DIR}/runs ${endTime} "${size}" ${members})
-  set_tests_properties(tutorial_${testName} PROPERTIES TIMEOUT 900 LABELS tutorial)
+  set_tests_properties(tutorial_${testName} PROPERTIES TIMEOUT ${timeout900} LABELS tutorial)
 endforeach()
 # The pulse-like against non-pulse study on the real PEER records of ../shared (skipped without them).
 add_test(NAME tutorial_studies_groundMotionTypes_realRecords
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runStudyTutorial.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} studies/groundMotionTypes
                  ${CMAKE_CURRENT_BINARY_DIR}/runs 1.2 "" 10 ${PERISLIDE_SHARED_DIR}/data/ground-motions)
-set_tests_properties(tutorial_studies_groundMotionTypes_realRecords PROPERTIES TIMEOUT 900 LABELS tutorial SKIP_RETURN_CODE 77)
+set_tests_properties(tutorial_studies_groundMotionTypes_realRecords PROPERTIES TIMEOUT ${timeout900} LABELS tutorial SKIP_RETURN_CODE 77)
 
 # The runs of the tutorials log every dictionary key the code reads; tests/dictionaryKeys compares
 # them with the documented keys once all have run (fixture dictionaryKeyLogs).
