@@ -23,7 +23,7 @@ set(PERISLIDE_SLURM_ENV "${PERISLIDE_SLURM_DIR}/slurm.env")
 set(PERISLIDE_KEY_LOG_DIR "${PROJECT_BINARY_DIR}/tests/dictionaryKeys/logs")
 
 # The time limits of the tests are scaled by PERISLIDE_TEST_TIMEOUT_FACTOR: the sanitizer build
-# (bin/tools/sanitizerTests) runs the time loops 3 to 40 times slower. periSlide_timeout(var N)
+# (bin/tools/sanitizerTests) runs the time loops 3 to 16 times slower. periSlide_timeout(var N)
 # sets var to N seconds times the factor.
 set(PERISLIDE_TEST_TIMEOUT_FACTOR 1 CACHE STRING "Multiplies the time limit of every test (a whole number)")
 if(NOT PERISLIDE_TEST_TIMEOUT_FACTOR MATCHES "^[1-9][0-9]*$")

@@ -93,7 +93,8 @@ Differences compareWithReference(PeridynamicProperties::ForceState forceState, d
                                  std::unique_ptr<ConstitutiveModel> soil = weakSoil(), Broken broken = Broken::every7th)
 {
     using Vec = Eigen::Matrix<double, Dim, 1>;
-    const auto cloud = lattice<Dim>();
+    // (In 3D the small lattice has no whole family, so none to share: 8 a side has 2 x 2 x 2.)
+    const auto cloud = Dim == 3 && broken == Broken::oneSharedOwner ? test::squareLattice(8, 8, 0.5, 8) : lattice<Dim>();
     PeridynamicProperties p;
     p.horizon = 3 * cloud.dx;
     p.forceState = forceState;
@@ -108,8 +109,10 @@ Differences compareWithReference(PeridynamicProperties::ForceState forceState, d
     if (broken == Broken::every7th) {
         for (std::size_t b = 0; b < sf.nBonds; b += 7) sf.intact[b] = sf.intact[fam.reverse[b]] = 0;
     } else {
-        std::size_t A = 0;
+        std::size_t A = 0, whole = 0;
         while (fam.familySize(A) < fam.maxFamilySize()) ++A;
+        for (std::size_t B = 0; B < cloud.size(); ++B) whole += fam.familySize(B) == fam.maxFamilySize();
+        EXPECT_GT(whole, 1u); // A has sharers
         for (std::int64_t b = fam.offsets[A]; b < fam.offsets[A + 1]; b += 2) sf.intact[b] = sf.intact[fam.reverse[b]] = 0;
     }
     sr.intact = sf.intact;

@@ -15,11 +15,13 @@
 # installed), so such a test must skip itself when the file is absent, as runsAJobArray.sh does.
 # `ctest -R Slurm_myTest` brings the setup and cleanup tests in by itself. The cluster schedules
 # the jobs of tests that run at once (ctest -j), so no RESOURCE_LOCK is needed.
+periSlide_timeout(timeout120 120)
+periSlide_timeout(timeout180 180)
 add_test(NAME Slurm_clusterStart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/startSlurm.sh ${PERISLIDE_SLURM_DIR})
-set_tests_properties(Slurm_clusterStart PROPERTIES FIXTURES_SETUP slurmCluster SKIP_RETURN_CODE 77 TIMEOUT 120)
+set_tests_properties(Slurm_clusterStart PROPERTIES FIXTURES_SETUP slurmCluster SKIP_RETURN_CODE 77 TIMEOUT ${timeout120})
 add_test(NAME Slurm_clusterStop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stopSlurm.sh ${PERISLIDE_SLURM_DIR})
-set_tests_properties(Slurm_clusterStop PROPERTIES FIXTURES_CLEANUP slurmCluster TIMEOUT 120)
+set_tests_properties(Slurm_clusterStop PROPERTIES FIXTURES_CLEANUP slurmCluster TIMEOUT ${timeout120})
 
 add_test(NAME Slurm_harnessRunsAJobArray
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runsAJobArray.sh ${PERISLIDE_SLURM_ENV} ${CMAKE_CURRENT_BINARY_DIR}/jobArray)
-set_tests_properties(Slurm_harnessRunsAJobArray PROPERTIES FIXTURES_REQUIRED slurmCluster SKIP_RETURN_CODE 77 TIMEOUT 180)
+set_tests_properties(Slurm_harnessRunsAJobArray PROPERTIES FIXTURES_REQUIRED slurmCluster SKIP_RETURN_CODE 77 TIMEOUT ${timeout180})
