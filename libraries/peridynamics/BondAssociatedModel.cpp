@@ -5,6 +5,7 @@
 #include "peridynamics/InfluenceFunction.hpp"
 #include "peridynamics/kernels/PairProduct.hpp"
 #include "peridynamics/kernels/PlaneStrainStressUpdate.hpp"
+#include "peridynamics/kernels/StressUpdate3D.hpp"
 #include "peridynamics/reference/ReferenceBondAssociatedModel.hpp"
 
 #include <Eigen/Dense>
@@ -448,6 +449,15 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
             for (int k = 0; k < n; k += stressLanes)
                 if (kernels::planeStrainBatch(*stressUpdate_, o + k, std::min(stressLanes, n - k), Fnew + k, fs, state, ap + k, fs,
                                               t_.data()) != 0)
+                    inverted = true;
+            forceStatesFromStress(A, block, ap, fs);
+            return;
+        }
+    } else {
+        if (update && variational) {
+            for (int k = 0; k < n; k += stressLanes)
+                if (kernels::stressUpdate3DBatch(*stressUpdate_, o + k, std::min(stressLanes, n - k), Fnew + k, fs, state, ap + k, fs,
+                                                 t_.data()) != 0)
                     inverted = true;
             forceStatesFromStress(A, block, ap, fs);
             return;

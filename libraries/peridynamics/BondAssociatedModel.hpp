@@ -15,8 +15,9 @@
 //   the force-state vector m_xi with T<xi> = P_xi m_xi (eq. 10; see PeridynamicProperties for the
 //   normalisation).
 // Time loop (computeForces): F_xi at the new positions, the Hughes-Winget stress update of every
-// bond from F_n to F_n+1 (constitutive/HughesWinget.hpp; in 2D with the variational force state
-// kernels/PlaneStrainStressUpdate.hpp), P = J sigma F^-T, and the force states:
+// bond from F_n to F_n+1 (constitutive/HughesWinget.hpp; with the variational force state in
+// batches of bonds, kernels/PlaneStrainStressUpdate.hpp in 2D, kernels/StressUpdate3D.hpp in 3D),
+// P = J sigma F^-T, and the force states:
 //  - variational (default): the forces are minus the gradient of the stored energy
 //    sum_A V_A sum_xi alpha_xi W(F_xi) (alpha_xi = V_xi / sum V, work conjugate P_xi : dF_xi), so
 //    t_A<xi'> = V_A sum_xi alpha_xi P_xi dF_xi/dY<xi'> = V_A [sum_xi W(xi, xi') alpha_xi P_xi K_xi^-1] xi'

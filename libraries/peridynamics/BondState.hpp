@@ -11,7 +11,7 @@
 namespace periSlide {
 
 /// Room past the last bond in every row of the state (stride >= nBonds + bondRowPadding), so that
-/// the fast kernel's stress batches (kernels/PlaneStrainStressUpdate.hpp) load and store whole
+/// the fast kernel's stress batches (kernels/PlaneStrainStressUpdate.hpp, StressUpdate3D.hpp) load and store whole
 /// batches of lanes.
 constexpr int bondRowPadding = 16;
 

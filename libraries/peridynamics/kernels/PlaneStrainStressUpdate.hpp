@@ -4,8 +4,8 @@
 // bonds at once, structure of arrays, so that it vectorises; the material's batched integrate()
 // (eq. 43-44, ConstitutiveModel::Batch) in between; and P = sigma cof F (the in-plane block of
 // J sigma F^-T). The plain form of the same update, bond by bond, is constitutive/HughesWinget.hpp
-// with the material's scalar integrate() (used by the 3D and bondStress paths and by
-// reference/ReferenceBondAssociatedModel).
+// with the material's scalar integrate() (used by the bondStress path and by
+// reference/ReferenceBondAssociatedModel); the 3D twin of this file is kernels/StressUpdate3D.hpp.
 
 #include "constitutive/ConstitutiveModel.hpp"
 #include "peridynamics/BondState.hpp"

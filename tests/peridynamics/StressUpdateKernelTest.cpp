@@ -1,10 +1,12 @@
-// The vectorised plane-strain kernel (kernels/PlaneStrainStressUpdate.hpp, used with the default
-// variational force state) writes out the Hughes-Winget update (eq. 37-46) by hand; the bondStress
-// force state integrates each bond with constitutive/HughesWinget.hpp instead. The stress update
-// does not depend on the force state, so over a few steps of a large non-affine motion (rotation
-// with random perturbations) both must give the same bond stresses and internal variables, for
-// linear elastic and Drucker-Prager soil, with all bonds intact and with some broken (whose stress
-// and internal variables must then not change at all: a broken bond carries nothing).
+// The vectorised stress updates (kernels/PlaneStrainStressUpdate.hpp in 2D, kernels/StressUpdate3D.hpp
+// in 3D, used with the default variational force state) write out the Hughes-Winget update
+// (eq. 37-46) by hand, the 3D one with a closed-form Cayley rotation instead of Eigen's inverses; the
+// bondStress force state integrates each bond with constitutive/HughesWinget.hpp instead. The stress
+// update does not depend on the force state, so over a few steps of a large non-affine motion
+// (rotation with random perturbations) both must give the same bond stresses, deformation gradients
+// and internal variables, for linear elastic and Drucker-Prager soil, with all bonds intact and with
+// some broken (whose stress and internal variables must then not change at all: a broken bond
+// carries nothing).
 
 #include "Lattice.hpp"
 
@@ -16,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 using namespace periSlide;
 
@@ -27,11 +30,14 @@ std::unique_ptr<ConstitutiveModel> material(bool druckerPrager)
             "model druckerPrager; rho 2500; E 30e6; nu 0.25; cohesion 5e3; frictionAngle 15; dilationAngle 0; beta 1;"));
     return std::make_unique<LinearElastic>(2500, 30e6, 0.25);
 }
-} // namespace
 
-TEST(PlaneStrainKernel, AgreesWithTheScalarHughesWingetUpdate)
+template <int Dim> void expectTheScalarUpdate()
 {
-    const auto cloud = test::squareLattice(12, 12, 0.5);
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    using Mat = Eigen::Matrix<double, Dim, Dim>;
+    // In 3D 7 a side with delta = 3 dx: interior families of 122 bonds, 7 whole batches and a
+    // partial one, and boundary particles with other sizes.
+    const auto cloud = Dim == 2 ? test::squareLattice(12, 12, 0.5) : test::squareLattice(7, 7, 0.5, 7);
     for (const bool druckerPrager : {false, true})
     for (const bool someBroken : {false, true}) {
         SCOPED_TRACE(std::string(druckerPrager ? "Drucker-Prager" : "linear elastic") + (someBroken ? ", some bonds broken" : ""));
@@ -39,7 +45,7 @@ TEST(PlaneStrainKernel, AgreesWithTheScalarHughesWingetUpdate)
         PeridynamicProperties vectorised, scalar;
         vectorised.horizon = scalar.horizon = 1.5;
         scalar.forceState = PeridynamicProperties::ForceState::bondStress;
-        BondAssociatedModel<2> a(cloud, vectorised, *soil), b(cloud, scalar, *soil);
+        BondAssociatedModel<Dim> a(cloud, vectorised, *soil), b(cloud, scalar, *soil);
         auto sa = a.initialState(), sb = b.initialState();
         if (someBroken) {
             // Every 5th bond and its reverse, so that the batches of the vectorised kernel mix
@@ -53,19 +59,29 @@ TEST(PlaneStrainKernel, AgreesWithTheScalarHughesWingetUpdate)
             }
         }
         const auto initial = sa;
-        std::vector<Eigen::Vector2d> x(cloud.size());
+        std::vector<Vec> x(cloud.size());
         std::uint64_t seed = 11;
+        double worstF = 0;
         for (int step = 1; step <= 20; ++step) {
             const double angle = 0.02 * step; // up to 0.4 rad
-            const Eigen::Matrix2d R = Eigen::Rotation2Dd(angle).toRotationMatrix();
+            Mat R;
+            if constexpr (Dim == 2) R = Eigen::Rotation2Dd(angle).toRotationMatrix();
+            else R = Eigen::AngleAxisd(angle, Eigen::Vector3d(1, -2, 3).normalized()).toRotationMatrix();
             for (std::size_t i = 0; i < x.size(); ++i) {
                 seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
                 const double r = static_cast<double>(seed >> 11) / 9007199254740992.0 - 0.5;
-                const Eigen::Vector2d X = a.referencePositions()[i];
-                x[i] = R * (X + Eigen::Vector2d(0.01 * step * X.y(), 0.0)) + Eigen::Vector2d(2e-3 * r, -1e-3 * r);
+                const Vec X = a.referencePositions()[i];
+                Vec shear = Vec::Zero(), perturbation = Vec::Zero();
+                shear[0] = 0.01 * step * X[1];
+                perturbation[0] = 2e-3 * r;
+                perturbation[1] = -1e-3 * r;
+                if constexpr (Dim == 3) perturbation[2] = 1.5e-3 * r * r;
+                x[i] = R * (X + shear) + perturbation;
             }
             a.updateBonds(x, sa);
             b.updateBonds(x, sb);
+            for (std::size_t k = 0; k < sa.nBonds; ++k)
+                if (sa.intact[k]) worstF = std::max(worstF, (sa.deformationGradient(k) - sb.deformationGradient(k)).cwiseAbs().maxCoeff());
         }
         double scale = 0, worst = 0;
         for (std::size_t k = 0; k < sa.nBonds; ++k)
@@ -84,8 +100,8 @@ TEST(PlaneStrainKernel, AgreesWithTheScalarHughesWingetUpdate)
             }
             if (size > 0) worstQ = std::max(worstQ, difference / size);
         }
-        std::cout << "largest stress difference " << worst << " Pa of " << scale << " Pa; internal variables " << worstQ
-                  << " of their size\n";
+        std::cout << Dim << "D: largest stress difference " << worst << " Pa of " << scale << " Pa; F " << worstF
+                  << "; internal variables " << worstQ << " of their size\n";
         EXPECT_GT(scale, 1e4);                // the motion does load the bonds
         if (druckerPrager) {                  // and the soil yields: the plastic returns are compared too
             double plastic = 0;
@@ -95,6 +111,7 @@ TEST(PlaneStrainKernel, AgreesWithTheScalarHughesWingetUpdate)
         }
         EXPECT_LT(worst, 1e-9 * scale);       // round-off of two orders of the same operations, over 20 steps
         EXPECT_LT(worstQ, 1e-9);
+        EXPECT_LT(worstF, 1e-12);             // F ~ 1, the same pair products in both
         std::size_t broken = 0;
         for (std::size_t k = 0; k < sa.nBonds; ++k) {
             if (sa.intact[k]) continue;
@@ -105,3 +122,8 @@ TEST(PlaneStrainKernel, AgreesWithTheScalarHughesWingetUpdate)
         EXPECT_EQ(broken > 0, someBroken);
     }
 }
+
+} // namespace
+
+TEST(StressUpdateKernel, PlaneStrainAgreesWithTheScalarHughesWingetUpdate) { expectTheScalarUpdate<2>(); }
+TEST(StressUpdateKernel, ThreeDAgreesWithTheScalarHughesWingetUpdate) { expectTheScalarUpdate<3>(); }
