@@ -672,6 +672,66 @@ void BondAssociatedModel<Dim>::forcesFromStress(const std::vector<Vec>& x, BondS
     gatherForces(f);
 }
 
+template <int Dim>
+void BondAssociatedModel<Dim>::linearisedForceStates(std::size_t A, const std::vector<Vec>& x, double lambda, double mu,
+                                                     double* scratch) const
+{
+    const std::int64_t o = families_.offsets[A];
+    const int n = families_.familySize(A);
+    bool anyIntact = false;
+    for (int k = 0; k < n; ++k) anyIntact = anyIntact || intactRef_[o + k];
+    if (!anyIntact) {
+        for (int k = 0; k < n; ++k) t_[o + k].setZero();
+        return;
+    }
+    constexpr int D2 = Dim * Dim;
+    const std::size_t fs = static_cast<std::size_t>(padded(maxFamily_) + stressLanes); // bondForceStates' layout
+    double* F = scratch + (D2 + Dim) * padded(maxFamily_);
+    double* ap = F + D2 * fs;
+    const double* block = pairBlockOf(A, scratch);
+    deformationGradients(A, x, block, scratch, F, fs);
+    const bool variational = properties_.forceState == PeridynamicProperties::ForceState::variational;
+#pragma omp simd
+    for (int k = 0; k < n; ++k) {
+        // eps = sym(F - I), sigma = lambda tr(eps) I + 2 mu eps (in plane strain the in-plane block).
+        double trace = 0.0;
+        for (int i = 0; i < Dim; ++i) trace += F[(i * Dim + i) * fs + k] - 1.0;
+        const double live = intactRef_[o + k] ? 1.0 : 0.0;
+        for (int i = 0; i < Dim; ++i)
+            for (int j = 0; j < Dim; ++j) {
+                const double eps = 0.5 * (F[(i * Dim + j) * fs + k] + F[(j * Dim + i) * fs + k]) - (i == j ? 1.0 : 0.0);
+                ap[(i * Dim + j) * fs + k] = live * (2.0 * mu * eps + (i == j ? lambda * trace : 0.0));
+            }
+    }
+    if (variational) {
+        forceStatesFromStress(A, block, ap, fs);
+        return;
+    }
+    for (int k = 0; k < n; ++k) {
+        Mat P;
+        for (int i = 0; i < Dim; ++i)
+            for (int j = 0; j < Dim; ++j) P(i, j) = ap[(i * Dim + j) * fs + k];
+        t_[o + k] = P * m_[shapeOffset_[A] + k]; // eq. 10
+    }
+}
+
+template <int Dim> bool BondAssociatedModel<Dim>::linearisedForces(const std::vector<Vec>& x, std::vector<Vec>& f)
+{
+    // The stable-time-step estimate's force evaluations held a bond state as large as the
+    // solver's (stress and F of every bond) beside it: the peak of the start-up's memory.
+    scratch_.prepare();
+    const double mu = material_.shearModulus(), lambda = material_.bulkModulus() - 2.0 * mu / 3.0;
+    const std::int64_t n = static_cast<std::int64_t>(nParticles());
+#pragma omp parallel if (n >= parallelThreshold)
+    {
+        double* scratch = scratch_.mine(scratchSize()).data();
+#pragma omp for schedule(dynamic, 32)
+        for (std::int64_t A = 0; A < n; ++A) linearisedForceStates(A, x, lambda, mu, scratch);
+    }
+    gatherForces(f);
+    return true;
+}
+
 template <int Dim> std::vector<SymmTensor> BondAssociatedModel<Dim>::averageStress(const BondState<Dim>& state) const
 {
     return this->meanIntactBondStress(state);

@@ -90,6 +90,8 @@ public:
     /// F_xi at positions x into state.F and the force density from the current stresses, without
     /// updating them (start-up, restart).
     void forcesFromStress(const std::vector<Vec>& x, BondState<Dim>& state, std::vector<Vec>& f) override;
+    /// The linearised elastic force density (PeridynamicModel::linearisedForces), both force states.
+    bool linearisedForces(const std::vector<Vec>& x, std::vector<Vec>& f) override;
 
     /// Per-particle average over intact bonds of the Cauchy stress.
     std::vector<SymmTensor> averageStress(const BondState<Dim>& state) const override;
@@ -136,6 +138,8 @@ private:
     // a step in the 2D chunks, for F and for the force states, O(n^2) exponentials each time).
     const double* pairBlockOf(std::size_t A, double* scratch) const;
     bool anyIntactBond(std::size_t A, const BondState<Dim>& state) const;
+    // linearisedForces for A's bonds: F_xi at x, the linear elastic P, the force states into t_.
+    void linearisedForceStates(std::size_t A, const std::vector<Vec>& x, double lambda, double mu, double* scratch) const;
     // F_xi of A's bonds at x (eq. 13-14) into F[ij * stride + k] (and up to the padding of A's rows).
     void deformationGradients(std::size_t A, const std::vector<Vec>& x, const double* block, double* scratch, double* F,
                               std::size_t stride) const;

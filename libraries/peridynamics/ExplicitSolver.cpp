@@ -144,14 +144,18 @@ template <int Dim> double ExplicitSolver<Dim>::stableTimeStep(int iterations)
         }
     const double eps = 1e-9 * dx_;
     double lambda = 0;
-    BondState<Dim> bonds; // one state for all iterations, reset each time (no allocation)
+    // The model's linearised force where it has one (no bond state); else a state of its own, reset
+    // before each evaluation (allocated once).
+    BondState<Dim> bonds;
     for (int it = 0; it < iterations; ++it) {
         double norm = 0;
         for (const auto& ui : u) norm += ui.squaredNorm();
         norm = std::sqrt(norm);
         for (std::size_t i = 0; i < n; ++i) x[i] = model_.referencePositions()[i] + (eps / norm) * u[i];
-        model_.resetState(bonds);
-        model_.computeForces(x, bonds, f);
+        if (!model_.linearisedForces(x, f)) {
+            model_.resetState(bonds);
+            model_.computeForces(x, bonds, f);
+        }
         double fnorm = 0;
         for (std::size_t i = 0; i < n; ++i) {
             u[i] = -f[i] / rho_;

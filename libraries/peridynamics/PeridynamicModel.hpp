@@ -70,6 +70,11 @@ public:
     /// Deformation gradients at x into state.F and the force density from the current stresses,
     /// without updating them (start-up, restart).
     virtual void forcesFromStress(const std::vector<Vec>& x, BondState<Dim>& state, std::vector<Vec>& f) = 0;
+    /// The force density at x of the body linearised about its unstressed reference configuration
+    /// with the material's elastic moduli (sigma = lambda tr(eps) I + 2 mu eps, eps = sym(F_xi - I),
+    /// P = sigma), without a bond state: the stable-time-step estimate's force. False (f untouched)
+    /// where the model has no such path; the estimate then steps a bond state of its own.
+    virtual bool linearisedForces(const std::vector<Vec>& /*x*/, std::vector<Vec>& /*f*/) { return false; }
 
     /// Per-particle Cauchy stress and damage 1 - intact/initial bonds.
     virtual std::vector<SymmTensor> averageStress(const BondState<Dim>& state) const = 0;

@@ -268,6 +268,43 @@ TEST(ReferenceImplementation, WholeRunGivesTheSameDisplacements)
     EXPECT_LT(worst, 1e-10 * scale);
 }
 
+namespace {
+// The stable time step of the fast model, whose estimate takes the linearised elastic force
+// without a bond state (BondAssociatedModel::linearisedForces), and of the reference, which steps a
+// bond state of its own through its stress update: the same to the power iteration's convergence.
+template <int Dim> void expectTheSameStableTimeStep(FS forceState, const std::string& soil)
+{
+    const auto cloud = lattice<Dim>();
+    double dt[2] = {0, 0};
+    for (const int which : {0, 1}) {
+        PeridynamicProperties p;
+        p.horizon = 3 * cloud.dx;
+        p.forceState = forceState;
+        if (which == 1) p.implementation = PeridynamicProperties::Implementation::reference;
+        Eigen::Matrix<double, Dim, 1> g = Eigen::Matrix<double, Dim, 1>::Zero();
+        g[1] = -9.81;
+        ExplicitSolver<Dim> solver(cloud, p, std::make_unique<DruckerPrager>(Dictionary::parse(soil)), g);
+        dt[which] = solver.stableTimeStep();
+    }
+    std::cout << Dim << "D: stable time step " << dt[0] << " s (linearised force), " << dt[1] << " s (stepped bond state)\n";
+    // Above the CFL bound dx / c_p of the soil below (E 20 MPa, nu 0.3, rho 2000: c_p = 116 m/s,
+    // 4.3 ms at dx 0.5 m), as the nonlocal model's bound is with delta = 3 dx, within a few times it.
+    const double cfl = cloud.dx / std::sqrt(20e6 * 0.7 / (1.3 * 0.4) / 2000);
+    EXPECT_GT(dt[0], cfl);
+    EXPECT_LT(dt[0], 4 * cfl);
+    EXPECT_NEAR(dt[0], dt[1], 1e-6 * dt[1]);
+}
+const std::string cohesiveSoil = "model druckerPrager; rho 2000; E 20e6; nu 0.3; cohesion 5e3; frictionAngle 20; dilationAngle 5; beta -1;";
+} // namespace
+
+TEST(ReferenceImplementation, StableTimeStepFromTheLinearisedForceIsTheSteppedOne)
+{
+    expectTheSameStableTimeStep<2>(FS::variational, cohesiveSoil);
+    expectTheSameStableTimeStep<2>(FS::bondStress, cohesiveSoil);
+    expectTheSameStableTimeStep<3>(FS::variational, cohesiveSoil);
+    expectTheSameStableTimeStep<3>(FS::bondStress, cohesiveSoil);
+}
+
 TEST(ReferenceImplementation, ImplementationKeyIsCheckedWhereItApplies)
 {
     using test::peridynamicPropertiesError;

@@ -25,10 +25,12 @@
 
 namespace {
 std::atomic<long> allocations{0};
+std::atomic<long long> allocatedBytes{0};
 
 void* counted(std::size_t size, std::size_t alignment)
 {
     allocations.fetch_add(1, std::memory_order_relaxed);
+    allocatedBytes.fetch_add(static_cast<long long>(size), std::memory_order_relaxed);
     if (size == 0) size = 1;
     if (size > SIZE_MAX - alignment) throw std::bad_alloc();
     void* p = alignment > alignof(std::max_align_t) ? std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment)
@@ -179,4 +181,28 @@ TEST(TimeLoop, A3DStepAllocatesNothing)
     const Counted c = allocationsOfSteps(*solver, 3, 10);
     EXPECT_EQ(c.allocations, 0);
     EXPECT_GT(c.yielded, 0.0);
+}
+
+TEST(TimeLoop, TheStableTimeStepEstimateHoldsNoBondState)
+{
+    // The estimate's force evaluations take the linearised elastic force of the bond-associated
+    // model, which needs no bond state: what it allocates (positions, forces) is per particle, far
+    // below one row of doubles per bond; a bond state (6 stress and Dim^2 F rows, the internal
+    // variables) is 13 rows or more. The classic model keeps a state of its own for it. (The second
+    // estimate is counted: the first also allocates the threads' scratch that the steps keep.)
+    const auto check = [](auto& solver, bool holdsNone, const char* what) {
+        solver.stableTimeStep();
+        const long long before = allocatedBytes.load();
+        const double dt = solver.stableTimeStep();
+        const long long bytes = allocatedBytes.load() - before;
+        const double perBond = static_cast<double>(bytes) / static_cast<double>(solver.model().nBonds());
+        std::cout << what << ": stable time step " << dt << " s, " << bytes << " bytes allocated (" << perBond << " a bond)\n";
+        EXPECT_GT(dt, 0.0);
+        if (holdsNone) EXPECT_LT(perBond, 8.0);
+        else EXPECT_GT(perBond, 13 * 8.0); // the counter sees a bond state where there is one
+    };
+    const ParticleCloud plane = test::squareLattice(60, 20, 0.5), solid = test::squareLattice(12, 10, 0.5, 9);
+    check(*shakenSoilSlope<2>(plane), true, "2D");
+    check(*shakenSoilSlope<3>(solid), true, "3D");
+    check(*shakenSoilSlope<2>(plane, "correspondence"), false, "2D classic");
 }
