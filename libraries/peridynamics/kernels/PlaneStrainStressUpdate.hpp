@@ -9,6 +9,7 @@
 
 #include "constitutive/ConstitutiveModel.hpp"
 #include "peridynamics/BondState.hpp"
+#include "peridynamics/kernels/StressBatch.hpp"
 
 #include <Eigen/Core>
 
@@ -16,24 +17,6 @@
 #include <cstring>
 
 namespace periSlide::kernels {
-
-/// Bonds updated together: the width of the kernel's material batches (16: two vectors of eight
-/// doubles, two independent chains of divisions, whose latency one alone leaves exposed; a
-/// material's batch takes any width).
-constexpr int stressLanes = 16;
-static_assert(stressLanes <= bondRowPadding, "the state's rows have room for a whole batch past the last bond");
-static_assert(stressLanes <= 32, "planeStrainLanes returns its inverted lanes as 32 bits");
-/// Internal variables per bond at most, for the copies of partial and broken batches.
-constexpr int maxInternalVariables = 16;
-
-// Bit c set for the lanes c < count whose flag is set.
-inline std::uint32_t invertedLanes(const double* flag, int count)
-{
-    std::uint32_t mask = 0;
-    for (int c = 0; c < count; ++c)
-        if (flag[c] != 0.0) mask |= std::uint32_t{1} << c;
-    return mask;
-}
 
 // The stress components a plane-strain bond carries, of xx xy xz yy yz zz: sigma_xz = sigma_yz = 0.
 inline constexpr int inPlaneAndZz[4] = {0, 1, 3, 5};
@@ -58,21 +41,9 @@ std::uint32_t planeStrainLanes(const ConstitutiveModel& material, std::int64_t b
     batch.planeStrain = true; // its out-of-plane rows neither filled nor read back (see below)
     double Fn[4][stressLanes], Fo[4][stressLanes];
     const std::size_t st = state.stride;
-    // Lanes that are updated: intact bonds (not padding, not broken). A double
-    // flag (1 or 0), so that the selects below compare values as wide as the data and vectorise.
-    // The common case, all bonds intact, from 8-byte reads of the flags and one vector fill
-    // (flags written lane by lane and then read as a vector stall the load: store forwarding).
+    // Lanes that are updated: intact bonds (not padding, not broken).
     double live[stressLanes];
-    std::uint64_t flags[stressLanes / 8] = {};
-    if (count == stressLanes) std::memcpy(flags, state.intact.data() + b0, sizeof flags);
-    bool allLive = true;
-    for (const std::uint64_t eight : flags) allLive = allLive && eight == 0x0101010101010101ull;
-    if (allLive) {
-#pragma omp simd
-        for (int c = 0; c < stressLanes; ++c) live[c] = 1.0;
-    } else {
-        for (int c = 0; c < stressLanes; ++c) live[c] = c < count && state.intact[b0 + c] ? 1.0 : 0.0;
-    }
+    const bool allLive = liveLanes(state, b0, count, live);
     // Structure of arrays: lanes past `count` read the next bonds (or the padding), never stored in
     // the state.
     // The out-of-plane shears sigma_xz, sigma_yz are zero in plane strain (they start at zero, and
@@ -96,20 +67,8 @@ std::uint32_t planeStrainLanes(const ConstitutiveModel& material, std::int64_t b
             Fn[k][c] = live[c] != 0.0 ? current : identity;
         }
     }
-    // The internal variables: the state's own rows where all lanes are intact bonds. Otherwise a
-    // copy, of which only the live lanes go back: a broken bond's variables must not change, and
-    // the lanes past `count` are the next particle's bonds (perhaps another thread's), here a copy
-    // of the first lane's state (the material reads and writes all lanes).
-    const int nq = state.nInternal;
     double qCopy[maxInternalVariables * stressLanes];
-    batch.qStride = nq > 0 ? st : 0;
-    batch.q = nq > 0 ? state.internal.data() + b0 : nullptr;
-    if (!allLive && nq > 0) {
-        for (int k = 0; k < nq; ++k)
-            for (int c = 0; c < stressLanes; ++c) qCopy[k * stressLanes + c] = state.internal[k * st + b0 + (c < count ? c : 0)];
-        batch.q = qCopy;
-        batch.qStride = stressLanes;
-    }
+    batchInternalVariables(state, b0, count, allLive, qCopy, batch);
     int bad = 0;
     double badLane[stressLanes]; // det F <= 0 (the live lanes' F; the others have F = I)
 #pragma omp simd reduction(| : bad)
@@ -176,7 +135,7 @@ std::uint32_t planeStrainLanes(const ConstitutiveModel& material, std::int64_t b
         }
         for (int k = 0; k < 4; ++k) state.F[fromSoA[k] * st + b] = Fn[k][c];
         for (const int k : inPlaneAndZz) state.stress[k * st + b] = batch.stress[k][c];
-        for (int k = 0; k < nq; ++k) state.internal[k * st + b] = qCopy[k * stressLanes + c];
+        storeInternalVariables(state, b0, c, qCopy);
     }
     return bad ? invertedLanes(badLane, count) : 0;
 }

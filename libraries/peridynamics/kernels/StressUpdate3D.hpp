@@ -3,9 +3,9 @@
 // Hughes-Winget update (eq. 37-46) written out for 3x3 over `stressLanes` consecutive bonds at
 // once, structure of arrays, so that it vectorises; the material's batched integrate() (eq. 43-44,
 // ConstitutiveModel::Batch) in between; and P = sigma cof F (= J sigma F^-T). The 3D twin of
-// kernels/PlaneStrainStressUpdate.hpp (whose batch width, lanes and copies of partial batches it
-// shares); the plain form of the same update, bond by bond, is constitutive/HughesWinget.hpp with
-// Eigen's inverses, against which tests/peridynamics/StressUpdateKernelTest checks this one.
+// kernels/PlaneStrainStressUpdate.hpp (with which it shares kernels/StressBatch.hpp); the plain
+// form of the same update, bond by bond, is constitutive/HughesWinget.hpp with Eigen's inverses,
+// against which tests/peridynamics/StressUpdateKernelTest checks this one.
 //
 // Written out, the update needs one division a bond where the plain form takes three 3x3 inverses:
 //   M = (F_n + F_n+1)/2, C = F_n+1 - F_n                 (eq. 37-39)
@@ -19,7 +19,7 @@
 
 #include "constitutive/ConstitutiveModel.hpp"
 #include "peridynamics/BondState.hpp"
-#include "peridynamics/kernels/PlaneStrainStressUpdate.hpp"
+#include "peridynamics/kernels/StressBatch.hpp"
 
 #include <Eigen/Core>
 
@@ -42,19 +42,8 @@ inline std::uint32_t stressUpdate3DLanes(const ConstitutiveModel& material, std:
     batch.count = count;
     double Fn[9][stressLanes], Fo[9][stressLanes];
     const std::size_t st = state.stride;
-    // Lanes that are updated (intact bonds, not padding), as a double flag so that the selects
-    // vectorise; all intact read as 8-byte words (as in planeStrainLanes).
-    double live[stressLanes];
-    std::uint64_t flags[stressLanes / 8] = {};
-    if (count == stressLanes) std::memcpy(flags, state.intact.data() + b0, sizeof flags);
-    bool allLive = true;
-    for (const std::uint64_t eight : flags) allLive = allLive && eight == 0x0101010101010101ull;
-    if (allLive) {
-#pragma omp simd
-        for (int c = 0; c < stressLanes; ++c) live[c] = 1.0;
-    } else {
-        for (int c = 0; c < stressLanes; ++c) live[c] = c < count && state.intact[b0 + c] ? 1.0 : 0.0;
-    }
+    double live[stressLanes]; // intact bonds, not padding
+    const bool allLive = liveLanes(state, b0, count, live);
     for (int k = 0; k < 6; ++k) std::memcpy(batch.stress[k], stressIn + k * inStride, sizeof batch.stress[k]);
     // Lanes that are not live get F = I before and after: a zero increment, finite for the material.
     for (int k = 0; k < 9; ++k) {
@@ -67,18 +56,8 @@ inline std::uint32_t stressUpdate3DLanes(const ConstitutiveModel& material, std:
             Fn[k][c] = live[c] != 0.0 ? current : identity;
         }
     }
-    // The internal variables: the state's rows when every lane is an intact bond, else a copy of
-    // which only the live lanes go back (the lanes past count: a copy of the first lane's).
-    const int nq = state.nInternal;
     double qCopy[maxInternalVariables * stressLanes];
-    batch.qStride = nq > 0 ? st : 0;
-    batch.q = nq > 0 ? state.internal.data() + b0 : nullptr;
-    if (!allLive && nq > 0) {
-        for (int k = 0; k < nq; ++k)
-            for (int c = 0; c < stressLanes; ++c) qCopy[k * stressLanes + c] = state.internal[k * st + b0 + (c < count ? c : 0)];
-        batch.q = qCopy;
-        batch.qStride = stressLanes;
-    }
+    batchInternalVariables(state, b0, count, allLive, qCopy, batch);
     int bad = 0;
     double badLane[stressLanes];
 #pragma omp simd reduction(| : bad)
@@ -175,7 +154,7 @@ inline std::uint32_t stressUpdate3DLanes(const ConstitutiveModel& material, std:
         }
         for (int k = 0; k < 9; ++k) state.F[k * st + b] = Fn[k][c];
         for (int k = 0; k < 6; ++k) state.stress[k * st + b] = batch.stress[k][c];
-        for (int k = 0; k < nq; ++k) state.internal[k * st + b] = qCopy[k * stressLanes + c];
+        storeInternalVariables(state, b0, c, qCopy);
     }
     return bad ? invertedLanes(badLane, count) : 0;
 }

@@ -310,6 +310,12 @@ void peridigmBlock(int n, int steps)
     std::cout << "time steps   : " << steps << " on " << threadCounts.front() << " thread(s): " << std::setprecision(4)
               << wall / steps * 1e3 << " ms/step, " << nb * steps / wall / 1e6 << " M bond updates/s (processor time "
               << cpu / steps * 1e3 << " ms/step)\n";
+    // The floor: N_xi's and the force states' pair products, Dim^2 FMAs a pair each, at the core's peak.
+    const double productFmas = 2.0 * Dim * Dim * static_cast<double>(model.nPairs()), peak = peakFmaPerSecond();
+    std::cout << "floor        : pair products " << std::setprecision(3) << productFmas / 1e9 << " G FMAs a step, "
+              << productFmas / peak * 1e3 << " ms/step at this core's peak of " << peak / 1e9 << " G FMA/s (a ceiling of "
+              << nb / (productFmas / peak) / 1e6 << " M bond updates/s a core); the step on " << threadCounts.front()
+              << " thread(s) takes " << wall / steps / (productFmas / peak) << " times it\n";
     std::size_t modelBytes = 0;
     for (const auto& a : model.arrays()) modelBytes += a.bytes;
     const auto& bonds = solver.state().bonds;
