@@ -140,6 +140,11 @@ BondAssociatedModel<Dim>::BondAssociatedModel(const ParticleCloud& cloud, const 
            << " m): use a larger horizonFactor, or check constant/particles";
         throw Error(os.str());
     }
+    kernelOrder_.resize(n);
+    for (std::size_t A = 0; A < n; ++A) kernelOrder_[A] = A;
+    for (std::size_t A0 = 0; A0 < n; A0 += orderWindow)
+        std::stable_sort(kernelOrder_.begin() + A0, kernelOrder_.begin() + std::min(n, A0 + orderWindow),
+                         [&](std::size_t a, std::size_t b) { return blockOwner_[a] < blockOwner_[b]; });
     if (precomputed_) {
         blocks_.assign(total, 0.0);
 #pragma omp parallel for schedule(dynamic, 16)
@@ -610,7 +615,8 @@ void BondAssociatedModel<Dim>::runKernel(const std::vector<Vec>& x, BondState<Di
             }
         } else {
 #pragma omp for schedule(dynamic, 32)
-            for (std::int64_t A = 0; A < n; ++A) {
+            for (std::int64_t k = 0; k < n; ++k) {
+                const std::size_t A = kernelOrder_[k];
                 bool inverted = false;
                 bondForceStates(A, x, state, update, scratch, inverted);
                 invertedFlag_[A] = inverted;
@@ -726,7 +732,7 @@ template <int Dim> bool BondAssociatedModel<Dim>::linearisedForces(const std::ve
     {
         double* scratch = scratch_.mine(scratchSize()).data();
 #pragma omp for schedule(dynamic, 32)
-        for (std::int64_t A = 0; A < n; ++A) linearisedForceStates(A, x, lambda, mu, scratch);
+        for (std::int64_t k = 0; k < n; ++k) linearisedForceStates(kernelOrder_[k], x, lambda, mu, scratch);
     }
     gatherForces(f);
     return true;

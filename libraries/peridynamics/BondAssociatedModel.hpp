@@ -179,6 +179,12 @@ private:
     std::vector<double> blocks_;            // the pair blocks (buildPairBlock)
     std::size_t nPairs_ = 0;
     std::vector<std::uint8_t> privateBlock_; // per particle: its block is its own (rebuilt after failure)
+    // The order in which the 3D kernel takes the particles: within windows of consecutive particles,
+    // the sharers of a block one after the other, so that a block is read from memory once per
+    // window rather than once per particle (a thin 3D slope has hundreds of distinct blocks, next
+    // to each other in space, each too large to stay in cache from one sharer to the next).
+    std::vector<std::size_t> kernelOrder_;
+    static constexpr std::size_t orderWindow = 4096;
     std::vector<std::uint8_t> invertedFlag_;   // per particle, written by the thread that updates it
     std::vector<std::size_t> invertedParticles_;
     bool precomputed_ = true;
