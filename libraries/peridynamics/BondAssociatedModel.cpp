@@ -449,24 +449,19 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
     const double* block = pairBlockOf(A, scratch);
     deformationGradients(A, x, block, scratch, Fnew, fs);
     const bool variational = properties_.forceState == PeridynamicProperties::ForceState::variational;
-    if constexpr (Dim == 2) {
-        if (update && variational) {
-            for (int k = 0; k < n; k += stressLanes)
-                if (kernels::planeStrainBatch(*stressUpdate_, o + k, std::min(stressLanes, n - k), Fnew + k, fs, state, ap + k, fs,
-                                              t_.data()) != 0)
-                    inverted = true;
-            forceStatesFromStress(A, block, ap, fs);
-            return;
+    if (update && variational) {
+        // The stress update in batches of bonds (the vectorised kernels), then the force states.
+        for (int k = 0; k < n; k += stressLanes) {
+            const int count = std::min(stressLanes, n - k);
+            std::uint32_t invertedBonds = 0;
+            if constexpr (Dim == 2)
+                invertedBonds = kernels::planeStrainBatch(*stressUpdate_, o + k, count, Fnew + k, fs, state, ap + k, fs, t_.data());
+            else
+                invertedBonds = kernels::stressUpdate3DBatch(*stressUpdate_, o + k, count, Fnew + k, fs, state, ap + k, fs, t_.data());
+            if (invertedBonds != 0) inverted = true;
         }
-    } else {
-        if (update && variational) {
-            for (int k = 0; k < n; k += stressLanes)
-                if (kernels::stressUpdate3DBatch(*stressUpdate_, o + k, std::min(stressLanes, n - k), Fnew + k, fs, state, ap + k, fs,
-                                                 t_.data()) != 0)
-                    inverted = true;
-            forceStatesFromStress(A, block, ap, fs);
-            return;
-        }
+        forceStatesFromStress(A, block, ap, fs);
+        return;
     }
     if (variational) std::fill(ap, ap + D2 * fs, 0.0);
     for (int k = 0; k < n; ++k) {

@@ -17,6 +17,7 @@
 
 #include "Lattice.hpp"
 #include "PropertiesError.hpp"
+#include "StateComparison.hpp"
 
 #include "constitutive/DruckerPrager.hpp"
 #include "constitutive/VonMises.hpp"
@@ -148,14 +149,7 @@ Differences compareWithReference(PeridynamicProperties::ForceState forceState, d
             worstF = std::max(worstF, (sf.deformationGradient(b) - sr.deformationGradient(b)).cwiseAbs().maxCoeff());
         }
     }
-    for (int v = 0; v < sr.nInternal; ++v) {
-        double size = 0, difference = 0;
-        for (std::size_t b = 0; b < sr.nBonds; ++b) {
-            size = std::max(size, std::abs(sr.internalVariable(b, v)));
-            difference = std::max(difference, std::abs(sf.internalVariable(b, v) - sr.internalVariable(b, v)));
-        }
-        if (size > 0) worstQ = std::max(worstQ, difference / size);
-    }
+    worstQ = test::largestRelativeInternalDifference(sf, sr);
     double plastic = 0;
     const auto names = soil->internalVariableNames();
     const int epsBar = static_cast<int>(std::find(names.begin(), names.end(), "equivalentPlasticStrain") - names.begin());

@@ -9,6 +9,7 @@
 // carries nothing).
 
 #include "Lattice.hpp"
+#include "StateComparison.hpp"
 
 #include "constitutive/DruckerPrager.hpp"
 #include "constitutive/LinearElastic.hpp"
@@ -89,17 +90,7 @@ template <int Dim> void expectTheScalarUpdate()
                 scale = std::max(scale, std::abs(sb.stress[c * sb.stride + k]));
                 worst = std::max(worst, std::abs(sa.stress[c * sa.stride + k] - sb.stress[c * sb.stride + k]));
             }
-        // Each internal variable against its own size (cohesion in Pa, plastic strain of order 1e-3):
-        // the worst difference relative to the variable's largest value over the bonds.
-        double worstQ = 0;
-        for (int v = 0; v < sb.nInternal; ++v) {
-            double size = 0, difference = 0;
-            for (std::size_t k = 0; k < sb.nBonds; ++k) {
-                size = std::max(size, std::abs(sb.internalVariable(k, v)));
-                difference = std::max(difference, std::abs(sa.internalVariable(k, v) - sb.internalVariable(k, v)));
-            }
-            if (size > 0) worstQ = std::max(worstQ, difference / size);
-        }
+        const double worstQ = test::largestRelativeInternalDifference(sa, sb);
         std::cout << Dim << "D: largest stress difference " << worst << " Pa of " << scale << " Pa; F " << worstF
                   << "; internal variables " << worstQ << " of their size\n";
         EXPECT_GT(scale, 1e4);                // the motion does load the bonds
