@@ -11,8 +11,8 @@
 namespace periSlide {
 
 /// Room past the last bond in every row of the state (stride >= nBonds + bondRowPadding), so that
-/// the fast kernel's stress batches (kernels/PlaneStrainStressUpdate.hpp, StressUpdate3D.hpp) load and store whole
-/// batches of lanes.
+/// the fast kernel's stress batches (kernels/PlaneStrainStressUpdate.hpp, StressUpdate3D.hpp) load
+/// and store whole batches of lanes.
 constexpr int bondRowPadding = 16;
 
 /// The per-bond state: Cauchy stress (plane strain keeps zz), the model's internal variables, the
