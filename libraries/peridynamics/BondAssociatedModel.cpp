@@ -327,11 +327,19 @@ template <int Dim> const double* BondAssociatedModel<Dim>::pairBlockOf(std::size
     return own;
 }
 
-template <int Dim> bool BondAssociatedModel<Dim>::anyIntactBond(std::size_t A, const BondState<Dim>& state) const
+template <int Dim> bool BondAssociatedModel<Dim>::anyIntactBond(std::size_t A, const std::vector<std::uint8_t>& intact) const
 {
     for (std::int64_t b = families_.offsets[A]; b < families_.offsets[A + 1]; ++b)
-        if (state.intact[b]) return true;
+        if (intact[b]) return true;
     return false;
+}
+
+template <int Dim> auto BondAssociatedModel<Dim>::bondRows(double* scratch) const -> BondRows
+{
+    const int maxPad = padded(maxFamily_);
+    const std::size_t stride = static_cast<std::size_t>(maxPad + stressLanes);
+    double* F = scratch + (Dim * Dim + Dim) * maxPad;
+    return {F, F + Dim * Dim * stride, stride};
 }
 
 template <int Dim>
@@ -436,16 +444,12 @@ void BondAssociatedModel<Dim>::bondForceStates(std::size_t A, const std::vector<
     const std::int64_t o = families_.offsets[A];
     const int n = families_.familySize(A);
     // A failed particle (no intact bond) has no force state and nothing to update.
-    if (!anyIntactBond(A, state)) {
+    if (!anyIntactBond(A, state.intact)) {
         for (int k = 0; k < n; ++k) t_[o + k].setZero();
         return;
     }
     constexpr int D2 = Dim * Dim;
-    const int maxPad = padded(maxFamily_);
-    // Rows of fs >= nPad + stressLanes (the stress update reads and writes whole vectors of lanes).
-    const std::size_t fs = static_cast<std::size_t>(maxPad + stressLanes);
-    double* Fnew = scratch + (D2 + Dim) * maxPad; // D2 x fs: F_xi at x, after the scratch of deformationGradients
-    double* ap = Fnew + D2 * fs;                  // D2 x fs: P_xi, then alpha_xi P_xi K_xi^-1 (variational)
+    const auto [Fnew, ap, fs] = bondRows(scratch); // F_xi at x; P_xi, then alpha_xi P_xi K_xi^-1 (variational)
     const double* block = pairBlockOf(A, scratch);
     deformationGradients(A, x, block, scratch, Fnew, fs);
     const bool variational = properties_.forceState == PeridynamicProperties::ForceState::variational;
@@ -507,7 +511,7 @@ void BondAssociatedModel<Dim>::planeStrainChunk(std::size_t A0, std::size_t A1, 
     double* ap = Fnew + D2 * chunkStride_;
     bool live[chunkParticles];
     for (std::size_t A = A0; A < A1; ++A) {
-        live[A - A0] = anyIntactBond(A, state);
+        live[A - A0] = anyIntactBond(A, state.intact);
         if (live[A - A0]) {
             deformationGradients(A, x, pairBlockOf(A, scratch), scratch, Fnew + (families_.offsets[A] - first), chunkStride_);
         } else {
@@ -679,16 +683,11 @@ void BondAssociatedModel<Dim>::linearisedForceStates(std::size_t A, const std::v
 {
     const std::int64_t o = families_.offsets[A];
     const int n = families_.familySize(A);
-    bool anyIntact = false;
-    for (int k = 0; k < n; ++k) anyIntact = anyIntact || intactRef_[o + k];
-    if (!anyIntact) {
+    if (!anyIntactBond(A, intactRef_)) {
         for (int k = 0; k < n; ++k) t_[o + k].setZero();
         return;
     }
-    constexpr int D2 = Dim * Dim;
-    const std::size_t fs = static_cast<std::size_t>(padded(maxFamily_) + stressLanes); // bondForceStates' layout
-    double* F = scratch + (D2 + Dim) * padded(maxFamily_);
-    double* ap = F + D2 * fs;
+    const auto [F, ap, fs] = bondRows(scratch);
     const double* block = pairBlockOf(A, scratch);
     deformationGradients(A, x, block, scratch, F, fs);
     const bool variational = properties_.forceState == PeridynamicProperties::ForceState::variational;

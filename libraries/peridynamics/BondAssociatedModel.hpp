@@ -137,7 +137,16 @@ private:
     // The block of A (precomputed, or built into the end of A's part of the thread's scratch: twice
     // a step in the 2D chunks, for F and for the force states, O(n^2) exponentials each time).
     const double* pairBlockOf(std::size_t A, double* scratch) const;
-    bool anyIntactBond(std::size_t A, const BondState<Dim>& state) const;
+    bool anyIntactBond(std::size_t A, const std::vector<std::uint8_t>& intact) const;
+    // The rows of bondForceStates' scratch after deformationGradients' own: F_xi, then P_xi (later
+    // alpha_xi P_xi K_xi^-1), Dim^2 rows each, `stride` >= nPad + stressLanes apart (the stress update
+    // reads and writes whole vectors of lanes).
+    struct BondRows {
+        double* F;
+        double* ap;
+        std::size_t stride;
+    };
+    BondRows bondRows(double* scratch) const;
     // linearisedForces for A's bonds: F_xi at x, the linear elastic P, the force states into t_.
     void linearisedForceStates(std::size_t A, const std::vector<Vec>& x, double lambda, double mu, double* scratch) const;
     // F_xi of A's bonds at x (eq. 13-14) into F[ij * stride + k] (and up to the padding of A's rows).

@@ -126,6 +126,9 @@ double measurePeakFmaPerSecond()
 }
 
 /// The same, measured once per run: a property of the core, shared by both geometries.
+// The floor of a step: N_xi's and the force states' pair products, Dim^2 FMAs a pair each.
+template <int Dim> double pairProductFmas(const PeridynamicModel<Dim>& model) { return 2.0 * Dim * Dim * static_cast<double>(model.nPairs()); }
+
 double peakFmaPerSecond()
 {
     static const double peak = measurePeakFmaPerSecond();
@@ -191,7 +194,7 @@ template <int Dim> void measure(const std::string& name, const ParticleCloud& cl
     auto& model = solver.model();
     std::cout << name << ", " << materialName << ": " << model.nParticles() << " particles, " << model.nBonds() << " bonds, "
               << model.nUniqueBlocks() << " distinct neighbourhoods, set-up " << std::setprecision(3) << setup << " s\n";
-    const double productFmas = 2.0 * Dim * Dim * static_cast<double>(model.nPairs());
+    const double productFmas = pairProductFmas(model);
     const double peak = peakFmaPerSecond();
     std::cout << "    pair-block products: " << std::setprecision(3) << productFmas / 1e6 << " M FMAs per step (without the padding of rows), "
               << productFmas / peak * 1e3 << " ms/step at this core's peak of " << peak / 1e9 << " G FMA/s";
@@ -310,8 +313,7 @@ void peridigmBlock(int n, int steps)
     std::cout << "time steps   : " << steps << " on " << threadCounts.front() << " thread(s): " << std::setprecision(4)
               << wall / steps * 1e3 << " ms/step, " << nb * steps / wall / 1e6 << " M bond updates/s (processor time "
               << cpu / steps * 1e3 << " ms/step)\n";
-    // The floor: N_xi's and the force states' pair products, Dim^2 FMAs a pair each, at the core's peak.
-    const double productFmas = 2.0 * Dim * Dim * static_cast<double>(model.nPairs()), peak = peakFmaPerSecond();
+    const double productFmas = pairProductFmas(model), peak = peakFmaPerSecond();
     std::cout << "floor        : pair products " << std::setprecision(3) << productFmas / 1e9 << " G FMAs a step, "
               << productFmas / peak * 1e3 << " ms/step at this core's peak of " << peak / 1e9 << " G FMA/s (a ceiling of "
               << nb / (productFmas / peak) / 1e6 << " M bond updates/s a core); the step on " << threadCounts.front()
