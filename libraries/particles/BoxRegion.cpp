@@ -38,6 +38,16 @@ public:
     }
     Vector3 lower() const override { return lo_; }
     Vector3 upper() const override { return hi_; }
+    std::vector<AxisAlignedFace> axisAlignedFaces() const override
+    {
+        std::vector<AxisAlignedFace> faces;
+        for (int i = 0; i < nDim_; ++i) {
+            const std::string axis(1, "xyz"[i]);
+            faces.push_back({i, lo_[i], "min " + axis});
+            faces.push_back({i, hi_[i], "max " + axis});
+        }
+        return faces;
+    }
 
 private:
     int nDim_ = 2;

@@ -50,6 +50,25 @@ struct Lattice {
     }
 };
 
+/// The faces of `region` normal to a lattice axis that miss the cells' faces. Along x a hexagonal
+/// lattice's rows alternate by half a spacing, so no x-face fits them all; only y-faces are checked.
+std::vector<LatticeMisfit> latticeMisfits(const Region& region, const Lattice& lattice)
+{
+    std::vector<LatticeMisfit> misfits;
+    for (const AxisAlignedFace& face : region.axisAlignedFaces()) {
+        if (lattice.type == "hexagonal" && face.axis == 0) continue;
+        const double spacing = face.axis == 1 ? lattice.rowSpacing() : lattice.dx;
+        const double cells = (face.coordinate - lattice.origin[face.axis]) / spacing;
+        const double whole = std::round(cells);
+        if (std::abs(cells - whole) <= latticeFitTolerance) continue;
+        const double fittingCells = std::max(1.0, std::abs(whole));
+        misfits.push_back({region.name(), face.name, face.axis, face.coordinate, cells - whole,
+                           lattice.origin[face.axis] + whole * spacing,
+                           std::abs(face.coordinate - lattice.origin[face.axis]) / fittingCells * lattice.dx / spacing});
+    }
+    return misfits;
+}
+
 } // namespace
 
 ParticleCloud generateParticles(const Dictionary& dict, GenerationSummary* summary)
@@ -164,6 +183,9 @@ ParticleCloud generateParticles(const Dictionary& dict, GenerationSummary* summa
         summary->regions.clear();
         for (std::size_t r = 0; r < regions.size(); ++r)
             summary->regions.push_back({regions[r]->name(), regions[r]->material(), count[r], regions[r]->measure(), lattice.cellVolume()});
+        summary->misfits.clear();
+        for (const auto& r : regions)
+            for (const LatticeMisfit& m : latticeMisfits(*r, lattice)) summary->misfits.push_back(m);
     }
 
     if (dict.found("sets")) {
@@ -200,6 +222,12 @@ void printCloudSummary(std::ostream& os, const ParticleCloud& cloud, const Gener
         os << "    " << std::left << std::setw(16) << r.name << " material " << std::setw(12) << r.material << std::right
            << std::setw(8) << r.particles << " particles, " << measureName << ' ' << r.measure << ", volume/particle "
            << r.measure / static_cast<double>(r.particles) << " (lattice cell " << r.nominalVolume << ")\n";
+    }
+    for (const LatticeMisfit& m : summary.misfits) {
+        const char axis = "xyz"[m.axis];
+        os << "Warning: region '" << m.region << "' " << m.face << " (" << axis << " = " << m.coordinate << ") lies "
+           << std::abs(m.offset) << " of a lattice spacing off the cells' faces: the particles' cells end at " << axis << " = "
+           << m.cellsEndAt << " instead, " << std::abs(m.coordinate - m.cellsEndAt) << " m from it. dx = " << m.fittingDx << " fits it (or an origin that does).\n";
     }
     os << "Sets:\n";
     if (cloud.sets.empty()) os << "    (none)\n";

@@ -20,8 +20,26 @@ struct RegionSummary {
     double nominalVolume = 0; // the lattice cell volume before scaling
 };
 
+/// A region's face normal to a lattice axis that the lattice cells' faces miss. The particles'
+/// cells then end at `cellsEndAt` instead of the face, so that the body is thicker or thinner there
+/// than its region there by `offset` spacings (the volumes keep the region's area, not its shape); on
+/// the tutorials' slopes the run-out moves with that offset as the spacing changes (doc/physics.md,
+/// "The lattice's fit to the slope").
+struct LatticeMisfit {
+    std::string region, face;
+    int axis = 0;
+    double coordinate = 0;  // the face's
+    double offset = 0;      // (coordinate - cellsEndAt) / spacing, in (-1/2, 1/2]
+    double cellsEndAt = 0;
+    double fittingDx = 0;   // the nearest dx whose cells end at the face (rows from the origin kept)
+};
+
+/// Faces off the lattice by more than this fraction of a spacing are reported.
+constexpr double latticeFitTolerance = 0.02;
+
 struct GenerationSummary {
     std::vector<RegionSummary> regions;
+    std::vector<LatticeMisfit> misfits;
 };
 
 /// Generate the cloud described by `dict` (system/blockParticlesDict). Unknown keys are the

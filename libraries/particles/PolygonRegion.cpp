@@ -23,6 +23,21 @@ Polygon readPolygon(const Dictionary& dict)
     }
 }
 
+/// The polygon's edges parallel to x or y.
+std::vector<AxisAlignedFace> axisAlignedEdges(const Polygon& polygon)
+{
+    std::vector<AxisAlignedFace> faces;
+    const auto& v = polygon.vertices();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const Eigen::Vector2d& a = v[i];
+        const Eigen::Vector2d& b = v[(i + 1) % v.size()];
+        const std::string name = "edge " + std::to_string(i);
+        if (a.y() == b.y()) faces.push_back({1, a.y(), name});
+        else if (a.x() == b.x()) faces.push_back({0, a.x(), name});
+    }
+    return faces;
+}
+
 class PolygonRegion : public Region {
 public:
     explicit PolygonRegion(const Dictionary& dict) : polygon_(readPolygon(dict)) {}
@@ -32,6 +47,7 @@ public:
     Vector3 lower() const override { return {polygon_.lower().x(), polygon_.lower().y(), 0.0}; }
     Vector3 upper() const override { return {polygon_.upper().x(), polygon_.upper().y(), 0.0}; }
     const Polygon* polygon() const override { return &polygon_; }
+    std::vector<AxisAlignedFace> axisAlignedFaces() const override { return axisAlignedEdges(polygon_); }
 
 private:
     Polygon polygon_;
@@ -57,6 +73,13 @@ public:
     Vector3 lower() const override { return {polygon_.lower().x(), polygon_.lower().y(), z0_}; }
     Vector3 upper() const override { return {polygon_.upper().x(), polygon_.upper().y(), z1_}; }
     const Polygon* polygon() const override { return &polygon_; }
+    std::vector<AxisAlignedFace> axisAlignedFaces() const override
+    {
+        std::vector<AxisAlignedFace> faces = axisAlignedEdges(polygon_);
+        faces.push_back({2, z0_, "z0"});
+        faces.push_back({2, z1_, "z1"});
+        return faces;
+    }
 
 private:
     Polygon polygon_;

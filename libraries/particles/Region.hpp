@@ -8,10 +8,19 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace periSlide {
 
 class Polygon;
+
+/// A flat face of a region normal to a lattice axis (x, y or z): a face that the lattice cells'
+/// faces can meet exactly, when the spacing fits (blockParticles reports the ones they miss).
+struct AxisAlignedFace {
+    int axis = 0;           // 0 x, 1 y, 2 z
+    double coordinate = 0;  // the face lies at x[axis] = coordinate
+    std::string name;       // for messages: "edge 2", "max y"
+};
 
 class Region {
 public:
@@ -24,6 +33,8 @@ public:
     virtual Vector3 upper() const = 0;
     /// The 2D polygon the region is built from, if any (for edge-based selectors).
     virtual const Polygon* polygon() const { return nullptr; }
+    /// The region's faces normal to a lattice axis.
+    virtual std::vector<AxisAlignedFace> axisAlignedFaces() const = 0;
 
     const std::string& name() const { return name_; }
     const std::string& material() const { return material_; }

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <sstream>
 
 using namespace periSlide;
 
@@ -216,4 +217,60 @@ TEST(ParticleCloud, WriteAndReadBackExactly)
         EXPECT_EQ(back.dx, cloud.dx);
         EXPECT_EQ(back.nDim, 2);
     }
+}
+
+// The lattice fit: with the origin at the lowest corner, a face at height H fits the cells when
+// H / dx is whole. The tutorial's slope at dx = 0.49: H / dx = 20.41, 20 rows whose cells end at
+// 9.8 m, 0.41 dx below the crest; dx = 10 / 20 = 0.5 fits it.
+TEST(ParticleGenerator, ReportsTheFacesThatMissTheLatticeCells)
+{
+    GenerationSummary summary;
+    Dictionary d = Dictionary::parse(slopeDict, "blockParticlesDict");
+    const ParticleCloud cloud = generateParticles(d, &summary);
+    ASSERT_EQ(summary.misfits.size(), 1u); // edges 0 (y = 0) and 3 (x = 0) lie on the origin; edge 1 is oblique
+    const LatticeMisfit& m = summary.misfits.front();
+    EXPECT_EQ(m.face, "edge 2");
+    EXPECT_EQ(m.axis, 1);
+    EXPECT_NEAR(m.offset, 10 / 0.49 - 20, 1e-12);
+    EXPECT_NEAR(m.cellsEndAt, 20 * 0.49, 1e-12);
+    EXPECT_NEAR(m.fittingDx, 0.5, 1e-12);
+    double highestCellTop = 0;
+    for (const auto& p : cloud.positions) highestCellTop = std::max(highestCellTop, p.y() + 0.245);
+    EXPECT_NEAR(highestCellTop, m.cellsEndAt, 1e-12);
+
+    std::ostringstream report;
+    printCloudSummary(report, cloud, summary);
+    EXPECT_NE(report.str().find("Warning: region 'soil' edge 2 (y = 10)"), std::string::npos) << report.str();
+    EXPECT_NE(report.str().find("dx = 0.5 fits it"), std::string::npos) << report.str();
+
+    for (const char* fitting : {"dx 0.5;", "dx 0.625;", "dx 0.8333333333333334;"}) {
+        GenerationSummary fit;
+        generateParticles(Dictionary::parse(std::string(fitting) + " regions { soil { type polygon; vertices ((0 0) (60 0) (40 10) (0 10)); } }",
+                                            "blockParticlesDict"),
+                          &fit);
+        EXPECT_TRUE(fit.misfits.empty()) << fitting;
+    }
+}
+
+TEST(ParticleGenerator, LatticeFitOfBoxesIn3DAndOfHexagonalRows)
+{
+    GenerationSummary box;
+    generateParticles(Dictionary::parse("dx 0.3; regions { b { type box; min (0 0 0); max (1.5 0.9 1.0); } }", "d"), &box);
+    ASSERT_EQ(box.misfits.size(), 1u); // 1.5 and 0.9 are whole multiples of 0.3, 1.0 is 3.33 of them
+    EXPECT_EQ(box.misfits[0].face, "max z");
+    EXPECT_NEAR(box.misfits[0].cellsEndAt, 0.9, 1e-12);
+    EXPECT_NEAR(box.misfits[0].fittingDx, 1.0 / 3, 1e-12);
+
+    // Hexagonal rows lie dx sqrt(3)/2 apart: 4 rows of dx = 1 fill 2 sqrt(3); x-faces are not checked.
+    GenerationSummary hex;
+    generateParticles(Dictionary::parse("dx 1; lattice hexagonal; regions { b { type box; min (0 0); max (5.3 " +
+                                            std::to_string(2 * std::sqrt(3.0)) + "); } }",
+                                        "d"),
+                      &hex);
+    EXPECT_TRUE(hex.misfits.empty());
+    GenerationSummary hexOff;
+    generateParticles(Dictionary::parse("dx 1; lattice hexagonal; regions { b { type box; min (0 0); max (5 3); } }", "d"), &hexOff);
+    ASSERT_EQ(hexOff.misfits.size(), 1u);
+    EXPECT_NEAR(hexOff.misfits[0].cellsEndAt, 3 * std::sqrt(3.0) / 2, 1e-12);             // 3.46 rows: 3 of them
+    EXPECT_NEAR(hexOff.misfits[0].fittingDx, 3.0 / 3 / (std::sqrt(3.0) / 2), 1e-12);       // 3 rows of 3/3 m
 }
