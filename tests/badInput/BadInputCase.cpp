@@ -44,7 +44,7 @@ const fs::path& preparedCase()
     root = holder.path() / "slope";
     fs::copy(sourceDir() / "tutorials" / "landslide" / "seismicSlope", root, fs::copy_options::recursive);
     rewrite(root / "system" / "blockParticlesDict",
-            {{"dx      0.49;", "dx      2;"}, {"twoRows 1.0;", "twoRows 4;"}, {"oneRow  0.5;", "oneRow  2;"}});
+            {{"dx      0.5;", "dx      2;"}, {"twoRows 1.0;", "twoRows 4;"}, {"oneRow  0.5;", "oneRow  2;"}});
     // A short dynamic run of its own: two write times of 5 steps, no ground motion.
     std::ofstream(root / "system" / "controlDict") << "FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }\n"
                                                       "writeFormat     ascii;\n"

@@ -22,7 +22,7 @@ endforeach()
 # PERISLIDE_STUDY_SIZE members per group, every member cut at END_TIME s: TUTORIAL:END_TIME:SIZE:MEMBERS.
 foreach(entry studies/monteCarloCohesion:1.2:2:4 studies/groundMotionTypes:1.2:2:4 studies/coupledUncertainty:1.2:2:8
               studies/pgaSweep:1.2:0:4 studies/particleConvergence:1.2:0:5 studies/baseConditions:1.2:0:8 studies/bondFailure:1.2:0:6
-              studies/softeningConvergence:1.2:0:6
+              studies/softeningConvergence:1.2:0:8
               validation/newmarkSlope:1.2:0:6)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 tutorial)

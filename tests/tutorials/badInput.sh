@@ -13,13 +13,13 @@ blockParticles > log.good 2>&1 || { echo "the tutorial dictionary itself failed"
 before=$(cksum constant/particles/positions)
 
 latticeLine=$(grep -n '^lattice square;' system/blockParticlesDict | cut -d: -f1)
-dxLine=$(grep -n '^dx      0.49;' system/blockParticlesDict | cut -d: -f1)
+dxLine=$(grep -n '^dx      0.5;' system/blockParticlesDict | cut -d: -f1)
 sed -i 's/^lattice square;/latice  square;/' system/blockParticlesDict
 if blockParticles > log.bad 2>&1; then echo "blockParticles accepted the typo 'latice'"; exit 1; fi
 grep -q "system/blockParticlesDict:$latticeLine:1: .*'latice'" log.bad || { echo "no file:line:column for the typo:"; cat log.bad; exit 1; }
 grep -q "did you mean 'lattice'" log.bad || { echo "no suggestion for the typo:"; cat log.bad; exit 1; }
 
-sed -i 's/^latice  square;/lattice square;/; s/^dx      0.49;/dx      0.4x9;/' system/blockParticlesDict
+sed -i 's/^latice  square;/lattice square;/; s/^dx      0.5;/dx      0.4x9;/' system/blockParticlesDict
 if blockParticles > log.bad 2>&1; then echo "blockParticles accepted dx 0.4x9"; exit 1; fi
 grep -q "blockParticlesDict:$dxLine:9: keyword 'dx' .*expected a number, found word '0.4x9'" log.bad || { echo "bad number not reported:"; cat log.bad; exit 1; }
 

@@ -19,6 +19,11 @@ if [ -n "$endTime" ]; then
     if [ -f system/strengthReductionDict ]; then setEntry system/strengthReductionDict tolerance 0.2; fi
 fi
 ./Allrun
+# Every shipped slope fits its lattice: blockParticles warns of a face that the cells miss.
+for log in log.blockParticles*; do
+    [ -f "$log" ] || continue
+    if grep -q "^Warning: region" "$log"; then grep "^Warning: region" "$log" >&2; echo "runTutorial: $tutorial's lattice misses a face ($log)" >&2; exit 1; fi
+done
 for f in constant/particles/cloudProperties constant/particles/positions "VTK/$name.pvd" "VTK/${name}_reference.vtu"; do
     [ -s "$f" ] || { echo "runTutorial: $tutorial did not write $f" >&2; exit 1; }
 done

@@ -1,7 +1,7 @@
 // pdBenchmark: bond updates per second of pdFoam's time step (bond-associated F_xi, Hughes-Winget
 // stress update, force states, Verlet) on two geometries, with 1 and 2 threads:
-//   slope  the seismic-slope tutorial geometry (60 m x 10 m, face from x = 40 m, dx = 0.49 m,
-//          delta = 3 dx: about 2040 particles), built in memory as blockParticles builds it;
+//   slope  the seismic-slope tutorial geometry (60 m x 10 m, face from x = 40 m, dx = 0.5 m,
+//          delta = 3 dx: 2000 particles), built in memory as blockParticles builds it;
 //   block  a 3D cube of 46^3 = 97,336 particles, delta = 3 dx.
 // A "bond update" is one bond's F_xi, stress update and force state in one step. The figure for
 // the slope is also given as the time of the method paper's run (31,700 steps).
@@ -51,7 +51,7 @@ ParticleCloud generated(const std::string& blockParticlesDict)
 }
 
 // The seismic slope of the tutorial (tutorials/landslide/seismicSlope/system/blockParticlesDict).
-ParticleCloud slopeCloud() { return generated("dx 0.49; regions { soil { type polygon; vertices ((0 0) (60 0) (40 10) (0 10)); } }"); }
+ParticleCloud slopeCloud() { return generated("dx 0.5; regions { soil { type polygon; vertices ((0 0) (60 0) (40 10) (0 10)); } }"); }
 
 // A cube of n^3 particles, dx = 0.1.
 ParticleCloud blockCloud(int n)
