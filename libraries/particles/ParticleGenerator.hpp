@@ -21,10 +21,9 @@ struct RegionSummary {
 };
 
 /// A region's face normal to a lattice axis that the lattice cells' faces miss. The particles'
-/// cells then end at `cellsEndAt` instead of the face, so that the body is thicker or thinner there
-/// than its region there by `offset` spacings (the volumes keep the region's area, not its shape); on
-/// the tutorials' slopes the run-out moves with that offset as the spacing changes (doc/physics.md,
-/// "The lattice's fit to the slope").
+/// cells then end at `cellsEndAt` instead of the face, |offset| spacings short of it or beyond it
+/// (the volumes keep the region's area, not its shape); on the tutorials' slopes the run-out moves
+/// with that offset as the spacing changes (doc/physics.md, "The lattice's fit to the slope").
 struct LatticeMisfit {
     std::string region, face;
     int axis = 0;
