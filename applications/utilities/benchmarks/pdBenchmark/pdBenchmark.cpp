@@ -125,10 +125,10 @@ double measurePeakFmaPerSecond()
     return static_cast<double>(iterations) * chains * width / seconds;
 }
 
-/// The same, measured once per run: a property of the core, shared by both geometries.
 // The floor of a step: N_xi's and the force states' pair products, Dim^2 FMAs a pair each.
 template <int Dim> double pairProductFmas(const PeridynamicModel<Dim>& model) { return 2.0 * Dim * Dim * static_cast<double>(model.nPairs()); }
 
+/// The peak, measured once per run: a property of the core, shared by both geometries.
 double peakFmaPerSecond()
 {
     static const double peak = measurePeakFmaPerSecond();
