@@ -1,6 +1,7 @@
 #include "particles/ParticleCloud.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace periSlide {
@@ -22,6 +23,17 @@ std::pair<Vector3, Vector3> ParticleCloud::boundingBox() const
     }
     if (positions.empty()) lo = hi = Vector3::Zero();
     return {lo, hi};
+}
+
+std::pair<Vector3, Vector3> ParticleCloud::cellsExtent() const
+{
+    auto [lo, hi] = boundingBox();
+    if (positions.empty()) return {lo, hi};
+    const double cell = dx > 0 ? dx : std::pow(totalVolume() / static_cast<double>(size()), 1.0 / nDim);
+    Vector3 half = Vector3::Constant(cell / 2);
+    if (lattice == "hexagonal") half[1] = cell * std::sqrt(3.0) / 4;
+    if (nDim == 2) half[2] = 0;
+    return {lo - half, hi + half};
 }
 
 const std::vector<label>& ParticleCloud::set(const std::string& name) const

@@ -33,6 +33,11 @@ struct ParticleCloud {
     double totalVolume() const;
     /// Lower and upper corners of the bounding box of the positions.
     std::pair<Vector3, Vector3> boundingBox() const;
+    /// The box the particles' cells fill: the bounding box of the positions widened by half a
+    /// cell (dx/2, and dx sqrt(3)/4 across hexagonal rows; from the mean volume where dx is 0).
+    /// On a lattice that fits its regions this is the regions' box at every spacing, so what is
+    /// laid over it (the random field's grid) does not move with dx.
+    std::pair<Vector3, Vector3> cellsExtent() const;
     /// The set by name; an Error lists the sets there are.
     const std::vector<label>& set(const std::string& name) const;
 };

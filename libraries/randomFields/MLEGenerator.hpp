@@ -1,8 +1,9 @@
 #pragma once
 // Modified linear estimation (MLE), Liu, Lee, Quek and Beer (2014), the generator of the method
 // paper (section 2.8):
-//  1. a structured grid of nodes covers the bounding box of the points; the standard Gaussian
-//     field is generated EXACTLY at the nodes (nodal covariance C_ab = rho(x_a - x_b));
+//  1. a structured grid of nodes covers the points' domain (setCohesionField: the box their cells
+//     fill, the same at every dx where the lattice fits the slope), else their bounding box; the
+//     standard Gaussian field is generated EXACTLY at the nodes (nodal covariance C_ab = rho(x_a - x_b));
 //  2. the value at a point is interpolated from the nodes of its element with the bilinear (Q4)
 //     or trilinear (H8) shape functions N_a:  G~(x) = sum_a N_a(x) G_a;
 //  3. "modified": linear interpolation lowers the variance between nodes to
@@ -12,7 +13,7 @@
 //
 // Node spacing rule: h_i = Theta_i / nodesPerScale along each axis (default nodesPerScale 8, i.e.
 // h = Theta/8; rotated anisotropy: h = min(Theta)/nodesPerScale on every axis), shrunk so that a
-// whole number of elements spans the bounding box. The error of the covariance falls as h^2
+// whole number of elements spans the box. The error of the covariance falls as h^2
 // (interpolation of a smooth field). Measured exactly (covariance(), no sampling) on the
 // seismic-slope particles (dx 0.5 m) with the paper's squared exponential, Theta = (20, 4) m,
 // tests/randomFields/MLEAccuracyTest.cpp:

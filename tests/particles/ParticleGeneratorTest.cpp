@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <numeric>
 #include <sstream>
 
@@ -273,4 +274,30 @@ TEST(ParticleGenerator, LatticeFitOfBoxesIn3DAndOfHexagonalRows)
     ASSERT_EQ(hexOff.misfits.size(), 1u);
     EXPECT_NEAR(hexOff.misfits[0].cellsEndAt, 3 * std::sqrt(3.0) / 2, 1e-12);             // 3.46 rows: 3 of them
     EXPECT_NEAR(hexOff.misfits[0].fittingDx, 3.0 / 3 / (std::sqrt(3.0) / 2), 1e-12);       // 3 rows of 3/3 m
+}
+
+TEST(ParticleGenerator, CellsExtentIsTheRegionsBoxAtEverySpacingThatFitsIt)
+{
+    // The random field's grid is laid over this box: it must not move with dx.
+    for (const double dx : {1.0, 0.5, 10.0 / 24, 0.25}) {
+        std::ostringstream text;
+        text << std::setprecision(17) << "dx " << dx << "; regions { b { type box; min (0 0); max (60 10); } }";
+        const auto cloud = generate(text.str());
+        const auto [lo, hi] = cloud.cellsExtent();
+        EXPECT_NEAR(lo.x(), 0, 1e-9) << dx;
+        EXPECT_NEAR(lo.y(), 0, 1e-9) << dx;
+        EXPECT_NEAR(hi.x(), 60, 1e-9) << dx;
+        EXPECT_NEAR(hi.y(), 10, 1e-9) << dx;
+        EXPECT_EQ(lo.z(), 0);
+        EXPECT_EQ(hi.z(), 0);
+    }
+    const std::string h = std::to_string(2 * std::sqrt(3.0));
+    const auto hex = generate("dx 1; lattice hexagonal; regions { b { type box; min (0 0); max (5 " + h + "); } }");
+    const auto [lo, hi] = hex.cellsExtent();
+    EXPECT_NEAR(lo.y(), 0, 1e-6); // 4 rows, sqrt(3)/2 apart
+    EXPECT_NEAR(hi.y(), 2 * std::sqrt(3.0), 1e-6);
+    const auto box3 = generate("dx 0.5; regions { b { type box; min (0 0 0); max (2 3 4); } }");
+    const auto [lo3, hi3] = box3.cellsExtent();
+    EXPECT_NEAR((lo3 - Vector3::Zero()).norm(), 0, 1e-9);
+    EXPECT_NEAR((hi3 - Vector3(2, 3, 4)).norm(), 0, 1e-9);
 }

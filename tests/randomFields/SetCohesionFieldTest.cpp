@@ -35,16 +35,29 @@ choleskyCoeffs { maxPoints 20000; }
 seed 2024;
 )";
 
+/// A 60 m x 10 m block of cells of side dx (particles at the cells' centres), as blockParticles
+/// fills a region that the spacing fits.
+PointSet cellCentredBlock(double dx)
+{
+    PointSet p;
+    const int nx = static_cast<int>(std::lround(60 / dx)), ny = static_cast<int>(std::lround(10 / dx));
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) p.positions.emplace_back((i + 0.5) * dx, (j + 0.5) * dx, 0.0);
+    return p;
+}
+
 struct SlopeCase {
     TemporaryDirectory dir;
-    PointSet points = seismicSlopeLattice(0.5);
-    SlopeCase(const std::string& dict = dictText)
+    double dx;
+    PointSet points;
+    SlopeCase(const std::string& dict = dictText, double spacing = 0.5, bool cellCentred = false)
+        : dx(spacing), points(cellCentred ? cellCentredBlock(dx) : seismicSlopeLattice(dx))
     {
         ParticleCloud cloud;
         cloud.nDim = 2;
-        cloud.dx = 0.5;
+        cloud.dx = dx;
         cloud.positions = points.positions;
-        cloud.volumes.assign(points.size(), 0.25);
+        cloud.volumes.assign(points.size(), dx * dx);
         cloud.material.assign(points.size(), 0);
         for (std::size_t i = 0; i < points.size(); ++i) cloud.globalId.push_back(static_cast<label>(i));
         cloud.materialNames = {"soil"};
@@ -59,6 +72,16 @@ struct SlopeCase {
                                 (dir.path() / "log").string() + "' 2>&1";
         return std::system(cmd.c_str());
     }
+    /// The points with the box their cells fill (half a spacing beyond the outer ones), over which
+    /// setCohesionField lays MLE's grid.
+    PointSet pointsInTheirCells() const
+    {
+        PointSet p = points;
+        auto [lo, hi] = p.boundingBox();
+        const Vector3 half(dx / 2, dx / 2, 0);
+        p.domain = std::pair{Vector3(lo - half), Vector3(hi + half)};
+        return p;
+    }
     std::vector<double> field() const { return readField<double>(dir.path() / "0" / "cohesion"); }
 };
 
@@ -72,7 +95,7 @@ TEST(SetCohesionField, WritesTheFieldSummaryAndPicture)
     ASSERT_EQ(v.size(), c.points.size());
     // The field is realisation 3 of the library's MLE field with these parameters (binary: exact).
     std::ostringstream log;
-    const RandomField f(Dictionary::parse(dictText), c.points, log);
+    const RandomField f(Dictionary::parse(dictText), c.pointsInTheirCells(), log);
     EXPECT_EQ(v, f.realise(RandomStream(2024, 3)));
     for (double x : v) EXPECT_GT(x, 0); // log-normal
 
@@ -112,6 +135,40 @@ TEST(SetCohesionField, RealisationsDifferAndRepeat)
     ASSERT_EQ(c.run("-realization 0"), 0);
     EXPECT_EQ(c.field(), r0);
     EXPECT_NE(r0, r1);
+}
+
+TEST(SetCohesionField, OneRealisationAtEverySpacing)
+{
+    // Blocks of 60 m x 10 m at dx = 0.5 and 10/24 m (the softening study's m = 4 and m = 6 at
+    // delta = 2.5 m) fill the same box, so MLE lays the same grid over both and they sample one
+    // field: the value at each particle of the coarse block and at the nearest particle of the
+    // fine one (at most 0.3 m apart, against scales of 20 m x 4 m) are almost perfectly correlated.
+    // A grid over the particles' own bounding box has 20 rows of nodes at one spacing and 21 at
+    // the other, another realisation: the correlation is then near 0.
+    const SlopeCase coarse(dictText, 0.5, true), fine(dictText, 10.0 / 24, true);
+    ASSERT_EQ(coarse.run("-realization 5"), 0) << readFileToString(coarse.dir.path() / "log");
+    ASSERT_EQ(fine.run("-realization 5"), 0) << readFileToString(fine.dir.path() / "log");
+    const auto a = coarse.field(), b = fine.field();
+    std::vector<double> x, y;
+    for (std::size_t i = 0; i < coarse.points.size(); ++i) {
+        const Vector3& p = coarse.points.positions[i];
+        const std::size_t k = nearestPoint(fine.points, p[0], p[1]);
+        ASSERT_LT((fine.points.positions[k] - p).norm(), 0.3);
+        x.push_back(std::log(a[i]));
+        y.push_back(std::log(b[k]));
+    }
+    double mx = 0, my = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / x.size(), my += y[i] / y.size();
+    double sxy = 0, sxx = 0, syy = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        sxy += (x[i] - mx) * (y[i] - my);
+        sxx += (x[i] - mx) * (x[i] - mx);
+        syy += (y[i] - my) * (y[i] - my);
+    }
+    EXPECT_GT(sxy / std::sqrt(sxx * syy), 0.98);
+    const std::string grid = "MLE: grid of 25 x 21 nodes";
+    EXPECT_NE(readFileToString(coarse.dir.path() / "log").find(grid), std::string::npos);
+    EXPECT_NE(readFileToString(fine.dir.path() / "log").find(grid), std::string::npos);
 }
 
 TEST(SetCohesionField, UniformWritesTheMeanEverywhere)
@@ -163,7 +220,7 @@ TEST(SetCohesionField, CrossCorrelatedSecondField)
     // Exactly the library's pair: G1 = Z1, G2 = r Z1 + sqrt(1 - r^2) Z2 (binary output: bit for bit).
     std::ostringstream log;
     Dictionary lib = Dictionary::parse(dictText);
-    const RandomField f(lib, c.points, log);
+    const RandomField f(lib, c.pointsInTheirCells(), log);
     const auto [g1, g2] = crossCorrelatedPair(f.generator(), RandomStream(2024, 2), -0.5);
     const Marginal m(Marginal::Kind::normal, 15, 0.1);
     for (std::size_t i = 0; i < phi.size(); ++i) {
@@ -192,7 +249,7 @@ TEST(SetCohesionField, MeanFromMaterialProperties)
     c.dir.write("constant/materialProperties", materials);
     ASSERT_EQ(c.run("-realization 1"), 0) << readFileToString(c.dir.path() / "log");
     std::ostringstream log;
-    const RandomField f(Dictionary::parse(dictText), c.points, log);
+    const RandomField f(Dictionary::parse(dictText), c.pointsInTheirCells(), log);
     EXPECT_EQ(c.field(), f.realise(RandomStream(2024, 1)));
     const std::string out = readFileToString(c.dir.path() / "log");
     EXPECT_NE(out.find("Mean cohesion 5000 Pa from "), std::string::npos) << out;

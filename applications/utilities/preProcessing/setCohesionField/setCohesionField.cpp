@@ -149,6 +149,7 @@ int main(int argc, char** argv)
             PointSet points;
             points.nDim = cloud.nDim;
             points.positions = cloud.positions;
+            points.domain = cloud.cellsExtent(); // the same grid, so the same field, at every dx
             const RandomField field(dict, points, std::cout);
 
             std::optional<OutputField> second;
