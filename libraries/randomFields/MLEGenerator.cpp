@@ -29,11 +29,16 @@ MLEGenerator::MLEGenerator(const Dictionary& coeffs, std::shared_ptr<const Corre
     origin_ = lo;
     h_ = Vector3::Ones();
     for (int d = 0; d < dim_; ++d) {
-        const double target = (a.rotated() ? a.scales.head(dim_).minCoeff() : a.scales[d]) / nodesPerScale;
-        const double length = hi[d] - lo[d];
-        const int elements = std::max(1, static_cast<int>(std::ceil(length / target - 1e-9)));
-        h_[d] = length > 0 ? length / elements : target;
-        nodes_[d] = elements + 1;
+        // Nodes at whole multiples of h from the coordinates' origin, the fewest that cover the
+        // box: a box that moves or grows within the same elements keeps the same grid, the same
+        // nodal covariance bit for bit, and so the same realisation (the 1e-6 keeps a face that
+        // lies on a node, as the slope's faces do, from gaining an element by round-off).
+        h_[d] = (a.rotated() ? a.scales.head(dim_).minCoeff() : a.scales[d]) / nodesPerScale;
+        const double first = std::floor(lo[d] / h_[d] + 1e-6);
+        const double last = std::max(first + 1, std::ceil(hi[d] / h_[d] - 1e-6));
+        if (last - first > 1e8) throw Error("MLE: more than 10^8 grid elements along one axis");
+        origin_[d] = first * h_[d];
+        nodes_[d] = static_cast<int>(last - first) + 1;
     }
     log << "MLE: grid of " << nodes_[0] << " x " << nodes_[1];
     if (dim_ == 3) log << " x " << nodes_[2];

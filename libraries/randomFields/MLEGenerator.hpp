@@ -12,8 +12,9 @@
 // (covariance()), which is how its accuracy against the target rho is measured.
 //
 // Node spacing rule: h_i = Theta_i / nodesPerScale along each axis (default nodesPerScale 8, i.e.
-// h = Theta/8; rotated anisotropy: h = min(Theta)/nodesPerScale on every axis), shrunk so that a
-// whole number of elements spans the box. The error of the covariance falls as h^2
+// h = Theta/8; rotated anisotropy: h = min(Theta)/nodesPerScale on every axis), the nodes at whole
+// multiples of h, as few as cover the box (so a field over [0, 60] x [0, 10] m is one realisation
+// whatever the particles inside, and the slope's particles at any dx sample it). The error of the covariance falls as h^2
 // (interpolation of a smooth field). Measured exactly (covariance(), no sampling) on the
 // seismic-slope particles (dx 0.5 m) with the paper's squared exponential, Theta = (20, 4) m,
 // tests/randomFields/MLEAccuracyTest.cpp:

@@ -139,36 +139,42 @@ TEST(SetCohesionField, RealisationsDifferAndRepeat)
 
 TEST(SetCohesionField, OneRealisationAtEverySpacing)
 {
-    // Blocks of 60 m x 10 m at dx = 0.5 and 10/24 m (the softening study's m = 4 and m = 6 at
-    // delta = 2.5 m) fill the same box, so MLE lays the same grid over both and they sample one
-    // field: the value at each particle of the coarse block and at the nearest particle of the
-    // fine one (at most 0.3 m apart, against scales of 20 m x 4 m) are almost perfectly correlated.
-    // A grid over the particles' own bounding box has 20 rows of nodes at one spacing and 21 at
-    // the other, another realisation: the correlation is then near 0.
-    const SlopeCase coarse(dictText, 0.5, true), fine(dictText, 10.0 / 24, true);
-    ASSERT_EQ(coarse.run("-realization 5"), 0) << readFileToString(coarse.dir.path() / "log");
-    ASSERT_EQ(fine.run("-realization 5"), 0) << readFileToString(fine.dir.path() / "log");
-    const auto a = coarse.field(), b = fine.field();
-    std::vector<double> x, y;
-    for (std::size_t i = 0; i < coarse.points.size(); ++i) {
-        const Vector3& p = coarse.points.positions[i];
-        const std::size_t k = nearestPoint(fine.points, p[0], p[1]);
-        ASSERT_LT((fine.points.positions[k] - p).norm(), 0.3);
-        x.push_back(std::log(a[i]));
-        y.push_back(std::log(b[k]));
+    // Blocks of 60 m x 10 m at dx = 1, 0.5 and 10/24 m (particleConvergence's coarsest spacing, the
+    // tutorial's, and softeningConvergence's m = 6) fill the same box, so MLE lays the same grid over
+    // them (25 x 21 nodes, h = 2.5 x 0.5 m) and they sample one field: the value at each particle
+    // and at the nearest particle at dx = 0.5 m (at most 0.36 m apart, against scales of 20 m x 4 m)
+    // are almost perfectly correlated. Another realisation gives a correlation near 0: so did a
+    // grid spanning the particles' own bounding box in whole elements (20 or 21 rows of nodes at
+    // these spacings), and so would a grid over the particles' own box at dx = 1 m, whose centres
+    // lie a whole node spacing (dx / 2 = h) inside the block.
+    const SlopeCase reference(dictText, 0.5, true);
+    ASSERT_EQ(reference.run("-realization 5"), 0) << readFileToString(reference.dir.path() / "log");
+    const auto b = reference.field();
+    for (const double dx : {1.0, 10.0 / 24}) {
+        const SlopeCase other(dictText, dx, true);
+        ASSERT_EQ(other.run("-realization 5"), 0) << readFileToString(other.dir.path() / "log");
+        const auto a = other.field();
+        std::vector<double> x, y;
+        for (std::size_t i = 0; i < other.points.size(); ++i) {
+            const Vector3& p = other.points.positions[i];
+            const std::size_t k = nearestPoint(reference.points, p[0], p[1]);
+            ASSERT_LT((reference.points.positions[k] - p).norm(), 0.36);
+            x.push_back(std::log(a[i]));
+            y.push_back(std::log(b[k]));
+        }
+        double mx = 0, my = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / x.size(), my += y[i] / y.size();
+        double sxy = 0, sxx = 0, syy = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            sxy += (x[i] - mx) * (y[i] - my);
+            sxx += (x[i] - mx) * (x[i] - mx);
+            syy += (y[i] - my) * (y[i] - my);
+        }
+        EXPECT_GT(sxy / std::sqrt(sxx * syy), 0.95) << "dx " << dx;
+        EXPECT_NE(readFileToString(other.dir.path() / "log").find("MLE: grid of 25 x 21 nodes, spacing (2.5 0.5)"),
+                  std::string::npos)
+            << readFileToString(other.dir.path() / "log");
     }
-    double mx = 0, my = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / x.size(), my += y[i] / y.size();
-    double sxy = 0, sxx = 0, syy = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        sxy += (x[i] - mx) * (y[i] - my);
-        sxx += (x[i] - mx) * (x[i] - mx);
-        syy += (y[i] - my) * (y[i] - my);
-    }
-    EXPECT_GT(sxy / std::sqrt(sxx * syy), 0.98);
-    const std::string grid = "MLE: grid of 25 x 21 nodes";
-    EXPECT_NE(readFileToString(coarse.dir.path() / "log").find(grid), std::string::npos);
-    EXPECT_NE(readFileToString(fine.dir.path() / "log").find(grid), std::string::npos);
 }
 
 TEST(SetCohesionField, UniformWritesTheMeanEverywhere)
