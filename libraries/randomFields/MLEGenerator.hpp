@@ -13,9 +13,9 @@
 //
 // Node spacing rule: h_i = Theta_i / nodesPerScale along each axis (default nodesPerScale 8, i.e.
 // h = Theta/8; rotated anisotropy: h = min(Theta)/nodesPerScale on every axis), the nodes at whole
-// multiples of h, as few as cover the box (so a field over [0, 60] x [0, 10] m is one realisation
-// whatever the particles inside, and the slope's particles at any dx sample it). The error of the covariance falls as h^2
-// (interpolation of a smooth field). Measured exactly (covariance(), no sampling) on the
+// multiples of h, as few as cover the box: a field over [0, 60] x [0, 10] m is one realisation
+// whatever the particles inside, so the slope's particles at any dx sample it. The error of the
+// covariance falls as h^2 (interpolation of a smooth field). Measured exactly (covariance(), no sampling) on the
 // seismic-slope particles (dx 0.5 m) with the paper's squared exponential, Theta = (20, 4) m,
 // tests/randomFields/MLEAccuracyTest.cpp:
 //   nodesPerScale  2: ||C_MLE - C||_F / ||C||_F = 0.29,  max |C_MLE - C| = 0.26
