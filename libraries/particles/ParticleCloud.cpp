@@ -1,7 +1,6 @@
 #include "particles/ParticleCloud.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 
 namespace periSlide {
@@ -31,7 +30,7 @@ std::pair<Vector3, Vector3> ParticleCloud::cellsExtent() const
     if (positions.empty()) return {lo, hi};
     const double cell = dx > 0 ? dx : std::pow(totalVolume() / static_cast<double>(size()), 1.0 / nDim);
     Vector3 half = Vector3::Constant(cell / 2);
-    if (lattice == "hexagonal") half[1] = cell * std::sqrt(3.0) / 4;
+    half[1] = latticeRowSpacing(lattice == "hexagonal", cell) / 2;
     if (nDim == 2) half[2] = 0;
     return {lo - half, hi + half};
 }

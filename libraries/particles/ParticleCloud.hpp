@@ -12,11 +12,16 @@
 #include "core/Case.hpp"
 #include "core/Field.hpp"
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
 
 namespace periSlide {
+
+/// The spacing of a lattice's rows along y: dx, or dx sqrt(3)/2 for hexagonal rows (equilateral
+/// triangles), the rows alternating by half a spacing along x.
+inline double latticeRowSpacing(bool hexagonal, double dx) { return hexagonal ? dx * std::sqrt(3.0) / 2.0 : dx; }
 
 struct ParticleCloud {
     int nDim = 2;

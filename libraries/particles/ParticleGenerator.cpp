@@ -22,8 +22,7 @@ struct Lattice {
     double dx = 0;
     Vector3 origin = Vector3::Zero();
 
-    /// Spacing of rows along y: dx for square, dx*sqrt(3)/2 for hexagonal (equilateral triangles).
-    double rowSpacing() const { return type == "hexagonal" ? dx * std::sqrt(3.0) / 2.0 : dx; }
+    double rowSpacing() const { return latticeRowSpacing(type == "hexagonal", dx); }
     double cellVolume() const { return nDim == 3 ? dx * dx * dx : dx * rowSpacing(); }
 
     /// Visit every lattice point in the box [lo, hi].

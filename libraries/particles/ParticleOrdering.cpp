@@ -34,7 +34,7 @@ std::vector<std::size_t> bandwidthReducingOrder(const std::vector<Vector3>& posi
     }
     // Slab index along the longest axis; a lattice column sits a quarter of a spacing inside its slab.
     const int slabAxis = axes[0];
-    const double width = hexagonal && slabAxis == 1 ? dx * std::sqrt(3.0) / 2.0 : dx;
+    const double width = slabAxis == 1 ? latticeRowSpacing(hexagonal, dx) : dx;
     std::vector<double> slab(n);
     for (std::size_t i = 0; i < n; ++i) slab[i] = std::floor((positions[i][slabAxis] - lo[slabAxis]) / width + 0.25);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {

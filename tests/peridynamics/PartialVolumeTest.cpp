@@ -41,10 +41,8 @@ TEST(PartialVolumes, FillTheHorizonsAreaIn2D)
 {
     EXPECT_NEAR(familyMeasureRatio<2>(2, true), 1.0, 0.04);
     for (int m = 3; m <= 7; ++m) {
-        EXPECT_NEAR(familyMeasureRatio<2>(m, true), 1.0, 0.035) << "m = " << m;
-        if (m >= 5) {
-            EXPECT_NEAR(familyMeasureRatio<2>(m, true), 1.0, 0.01) << "m = " << m;
-        }
+        const double ratio = familyMeasureRatio<2>(m, true);
+        EXPECT_NEAR(ratio, 1.0, m >= 5 ? 0.01 : 0.035) << "m = " << m;
     }
     // Whole cells: 80 lattice points within 5 dx, the 8 of (3, 4) and (4, 3) exactly on the horizon
     // among them, against 25 pi = 78.54; 48 within 4 dx against 50.27.
